@@ -1,0 +1,15 @@
+# sinew_warnings(<target>): Sinew's warning policy, for Sinew's own targets only
+# (never for imported or third-party ones). PRIVATE, so it never leaks into
+# projects that link Sinew.
+#
+# -Werror is dropped in SINEW_SANITIZE builds: sanitizer instrumentation makes
+# GCC report false positives (-Warray-bounds, -Wmaybe-uninitialized, even inside
+# Simbody's and Eigen's headers), and GCC's manual advises against combining
+# -Werror with sanitizers. The regular build (scripts/test.sh, CI phase 1) is
+# the one that keeps the code warning-free.
+function(sinew_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+  if(SINEW_WERROR AND NOT SINEW_SANITIZE)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+endfunction()

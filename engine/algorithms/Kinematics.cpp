@@ -1,0 +1,212 @@
+// Position and velocity kinematics of the tree (base-to-tip passes), and the
+// kinematic queries that read them.
+#include <stdexcept>
+
+#include "engine/tree/MultibodyTree.h"
+
+namespace sinew {
+namespace {
+
+// Inputs: the body's q, its parent's pose. Outputs: X_GB, the shift vectors,
+// H_GB (the mobility velocities about Bo in G) and the spatial inertia in G.
+template <class Mob>
+void positionKernel(const Mob& mob, const Body& body, const double* q,
+                    const BodyPositionCache& parent, BodyPositionCache& out) {
+  const double* qb = q + body.qStart;
+  const Transform X_GF = parent.X_GB * body.X_PF;
+  const Transform X_GM = X_GF * mob.calcX_FM(qb);
+  out.X_GB = X_GM * body.X_MB;
+  out.R_GF = X_GF.R().matrix();
+  out.p_MoBo_G = out.X_GB.p() - X_GM.p();
+  out.p_PoMo_G = X_GM.p() - parent.X_GB.p();
+  out.p_PoBo_G = out.X_GB.p() - parent.X_GB.p();
+
+  constexpr int N = Mob::kNu;
+  if constexpr (N != 0) {
+    const int nu = mob.nu();
+    JointMatrix<N> H_FM(6, nu);
+    mob.calcH_FM(qb, H_FM);
+    auto H = firstColumns<N>(out.H_GB, nu);
+    H.template topRows<3>().noalias() = out.R_GF * H_FM.template topRows<3>();
+    H.template bottomRows<3>().noalias() = out.R_GF * H_FM.template bottomRows<3>();
+    for (int j = 0; j < nu; ++j) {
+      const Vec3 w_j = H.col(j).template head<3>();
+      H.col(j).template tail<3>() += w_j.cross(out.p_MoBo_G);
+    }
+  }
+
+  const Mat33& R_GB = out.X_GB.R().matrix();
+  out.M_Bo_G.mass = body.massProperties.mass;
+  out.M_Bo_G.c.noalias() = R_GB * body.massProperties.p_BBc;
+  out.M_Bo_G.I_O.noalias() = R_GB * body.I_Bo_B.matrix() * R_GB.transpose();
+}
+
+// Inputs: q, u, this body's position cache, the parent's velocity.
+// Outputs: V_GB, the mobilizer velocity, the Coriolis acceleration a_B (all of
+// A_GB that is neither parent acceleration nor H udot) and the gyroscopic
+// force b_B (Jain 2011, sec. 5.1; derivation in docs/ARCHITECTURE.md).
+template <class Mob>
+void velocityKernel(const Mob& mob, const Body& body, const double* q, const double* u,
+                    const BodyPositionCache& pc, const BodyVelocityCache& parent,
+                    BodyVelocityCache& out) {
+  constexpr int N = Mob::kNu;
+  const int nu = mob.nu();
+  const Eigen::Map<const JointVector<N>> ub(u + body.uStart, nu);
+  const SpatialVec V_rel = firstColumns<N>(pc.H_GB, nu) * ub;
+  const Vec3 w_P = angular(parent.V_GB);
+  out.V_GB = shiftVelocity(parent.V_GB, pc.p_PoBo_G) + V_rel;
+
+  const Vec3 w_FM = V_rel.head<3>();
+  const Vec3 v_FM = V_rel.tail<3>() - w_FM.cross(pc.p_MoBo_G);
+  out.V_FM_G = spatialVec(w_FM, v_FM);
+  const SpatialVec HDotU_F = mob.calcHDotU_FM(q + body.qStart, u + body.uStart);
+  const Vec3 alphaBias = w_P.cross(w_FM) + pc.R_GF * HDotU_F.head<3>();
+  const Vec3 w_B = angular(out.V_GB);
+  const Vec3 linearBias = w_P.cross(w_P.cross(pc.p_PoMo_G)) + 2.0 * w_P.cross(v_FM) +
+                          pc.R_GF * HDotU_F.tail<3>() + alphaBias.cross(pc.p_MoBo_G) +
+                          w_B.cross(w_B.cross(pc.p_MoBo_G));
+  out.coriolis_G = spatialVec(alphaBias, linearBias);
+
+  const SpatialInertia& M = pc.M_Bo_G;
+  out.gyroscopic_G =
+      spatialVec(w_B.cross(M.I_O * w_B), M.mass * w_B.cross(w_B.cross(M.c)));
+}
+
+}  // namespace
+
+void MultibodyTree::realizePosition(const State& s) const {
+  requireFinalized("MultibodyTree::realizePosition");
+  TreeCache& c = updCache(s);
+  const double* q = s.getQ().data();
+  c.position[0] = BodyPositionCache{};
+  for (int b = 1; b < getNumBodies(); ++b) {
+    const Body& body = bodies_[b];
+    std::visit([&](const auto& mob) {
+      positionKernel(mob, body, q, c.position[body.parent], c.position[b]);
+    }, body.mobilizer);
+  }
+}
+
+void MultibodyTree::realizeVelocity(const State& s) const {
+  TreeCache& c = updCache(s);
+  const double* q = s.getQ().data();
+  const double* u = s.getU().data();
+  c.velocity[0] = BodyVelocityCache{};
+  for (int b = 1; b < getNumBodies(); ++b) {
+    const Body& body = bodies_[b];
+    std::visit([&](const auto& mob) {
+      velocityKernel(mob, body, q, u, c.position[b], c.velocity[body.parent], c.velocity[b]);
+    }, body.mobilizer);
+  }
+}
+
+void MultibodyTree::calcQDot(const State& s, const Vector& u, Vector& qdot) const {
+  const double* q = s.getQ().data();
+  for (const Body& b : bodies_)
+    std::visit([&](const auto& m) {
+      m.calcQDot(q + b.qStart, u.data() + b.uStart, qdot.data() + b.qStart);
+    }, b.mobilizer);
+}
+
+void MultibodyTree::calcUFromQDot(const State& s, const Vector& qdot, Vector& u) const {
+  const double* q = s.getQ().data();
+  for (const Body& b : bodies_)
+    std::visit([&](const auto& m) {
+      m.calcUFromQDot(q + b.qStart, qdot.data() + b.qStart, u.data() + b.uStart);
+    }, b.mobilizer);
+}
+
+Vec3 MultibodyTree::findStationLocationInGround(const State& s, BodyIndex b,
+                                                const Vec3& p_BS) const {
+  return getBodyTransform(s, b) * p_BS;
+}
+
+Vec3 MultibodyTree::findStationVelocityInGround(const State& s, BodyIndex b,
+                                                const Vec3& p_BS) const {
+  const SpatialVec& V = getBodyVelocity(s, b);
+  const Vec3 r = getBodyTransform(s, b).rotate(p_BS);
+  return linear(V) + angular(V).cross(r);
+}
+
+Vec3 MultibodyTree::findStationAccelerationInGround(const State& s, BodyIndex b,
+                                                    const Vec3& p_BS) const {
+  const SpatialVec& A = getBodyAcceleration(s, b);
+  const SpatialVec& V = getBodyVelocity(s, b);
+  const Vec3 r = getBodyTransform(s, b).rotate(p_BS);
+  const Vec3 w = angular(V);
+  return linear(A) + angular(A).cross(r) + w.cross(w.cross(r));
+}
+
+Vec3 MultibodyTree::expressVectorInGround(const State& s, BodyIndex b, const Vec3& v_B) const {
+  return getBodyTransform(s, b).rotate(v_B);
+}
+
+Vec3 MultibodyTree::expressGroundVectorInBody(const State& s, BodyIndex b,
+                                              const Vec3& v_G) const {
+  return getBodyTransform(s, b).R().matrix().transpose() * v_G;
+}
+
+Vec3 MultibodyTree::expressVectorInAnotherBody(const State& s, BodyIndex a, const Vec3& v_A,
+                                               BodyIndex b) const {
+  return expressGroundVectorInBody(s, b, expressVectorInGround(s, a, v_A));
+}
+
+Vec3 MultibodyTree::findStationLocationInAnotherBody(const State& s, BodyIndex a,
+                                                     const Vec3& p_AS, BodyIndex b) const {
+  return getBodyTransform(s, b).inverse() * findStationLocationInGround(s, a, p_AS);
+}
+
+double MultibodyTree::calcSystemMass() const {
+  double total = 0;
+  for (const Body& b : bodies_) total += b.massProperties.mass;
+  return total;
+}
+
+Vec3 MultibodyTree::calcSystemMassCenterLocationInGround(const State& s) const {
+  s.requireStage(Stage::Position, "MultibodyTree::calcSystemMassCenterLocationInGround");
+  const TreeCache& c = getCache(s);
+  Vec3 sum = Vec3::Zero();
+  double mass = 0;
+  for (int b = 1; b < getNumBodies(); ++b) {
+    const SpatialInertia& M = c.position[b].M_Bo_G;
+    sum += M.mass * (c.position[b].X_GB.p() + M.c);
+    mass += M.mass;
+  }
+  if (mass <= 0)
+    throw std::logic_error(
+        "MultibodyTree::calcSystemMassCenterLocationInGround: the system has no mass");
+  return sum / mass;
+}
+
+Vec3 MultibodyTree::calcSystemMassCenterVelocityInGround(const State& s) const {
+  s.requireStage(Stage::Velocity, "MultibodyTree::calcSystemMassCenterVelocityInGround");
+  const double mass = calcSystemMass();
+  if (mass <= 0)
+    throw std::logic_error(
+        "MultibodyTree::calcSystemMassCenterVelocityInGround: the system has no mass");
+  return linear(calcSystemMomentumAboutGroundOrigin(s)) / mass;
+}
+
+SpatialVec MultibodyTree::calcSystemMomentumAboutGroundOrigin(const State& s) const {
+  s.requireStage(Stage::Velocity, "MultibodyTree::calcSystemMomentumAboutGroundOrigin");
+  const TreeCache& c = getCache(s);
+  SpatialVec h = SpatialVec::Zero();
+  for (int b = 1; b < getNumBodies(); ++b) {
+    const SpatialVec h_Bo = c.position[b].M_Bo_G * c.velocity[b].V_GB;
+    h += shiftForce(h_Bo, c.position[b].X_GB.p());
+  }
+  return h;
+}
+
+double MultibodyTree::calcKineticEnergy(const State& s) const {
+  s.requireStage(Stage::Velocity, "MultibodyTree::calcKineticEnergy");
+  const TreeCache& c = getCache(s);
+  double ke = 0;
+  for (int b = 1; b < getNumBodies(); ++b) {
+    const SpatialVec& V = c.velocity[b].V_GB;
+    ke += 0.5 * V.dot(c.position[b].M_Bo_G * V);
+  }
+  return ke;
+}
+
+}  // namespace sinew

@@ -1,0 +1,100 @@
+#pragma once
+// Rotational inertia, mass properties, and spatial / articulated-body inertias.
+#include <string>
+
+#include "engine/spatial/Rotation.h"
+
+namespace sinew {
+
+/// A symmetric, positive semi-definite 3x3 rotational inertia about some point,
+/// expressed in some frame, that satisfies the triangle inequality
+/// (each principal moment <= the sum of the other two).
+class Inertia {
+ public:
+  Inertia() : I_(Mat33::Zero()) {}
+  /// Principal-axis form.
+  Inertia(double Ixx, double Iyy, double Izz) : Inertia(Ixx, Iyy, Izz, 0, 0, 0) {}
+  /// Matrix entries in OpenSim's order: Ixx Iyy Izz Ixy Ixz Iyz (the matrix
+  /// entries I(0,1), I(0,2), I(1,2), not negated products). Throws
+  /// std::invalid_argument naming the violated condition.
+  Inertia(double Ixx, double Iyy, double Izz, double Ixy, double Ixz, double Iyz);
+  /// From a full matrix; throws if it is not symmetric (to 1e-12 relative) or
+  /// not a physical inertia. `context` names the component in the message.
+  static Inertia fromMatrix(const Mat33& I, const std::string& context = "Inertia");
+
+  static Inertia pointMass(double mass, const Vec3& p) { return shiftedPointInertia(mass, p); }
+  static Inertia solidSphere(double mass, double radius);
+  static Inertia solidBox(double mass, const Vec3& halfLengths);
+  static Inertia solidCylinderAlongY(double mass, double radius, double halfHeight);
+  /// Thin rod of length L along the given axis, about its center.
+  static Inertia thinRod(double mass, double length, Axis axis);
+
+  const Mat33& matrix() const { return I_; }
+  Vec3 moments() const { return I_.diagonal(); }
+  Vec3 products() const { return Vec3(I_(0, 1), I_(0, 2), I_(1, 2)); }
+
+  /// Given this inertia about the mass center Bc, the inertia about a point S
+  /// with p = p_BcS (parallel-axis theorem).
+  Inertia shiftFromMassCenter(const Vec3& p_BcS, double mass) const;
+  /// Given this inertia about a point S, the inertia about the mass center Bc
+  /// with p = p_BcS. Throws if the result is not a physical inertia.
+  Inertia shiftToMassCenter(const Vec3& p_BcS, double mass) const;
+  /// The same inertia expressed in frame A, given R_AB (this is in B).
+  Inertia reexpress(const Rotation& R_AB) const;
+
+  Inertia operator+(const Inertia& other) const { return Inertia(I_ + other.I_, Trusted{}); }
+
+ private:
+  struct Trusted {};
+  Inertia(const Mat33& I, Trusted) : I_(I) {}
+  static Inertia shiftedPointInertia(double mass, const Vec3& p);
+  Mat33 I_;
+};
+
+/// Mass, mass center and central inertia of a rigid body, all in the body frame B.
+struct MassProperties {
+  double mass = 0;
+  Vec3 p_BBc = Vec3::Zero();    ///< mass center location from Bo, in B
+  Inertia I_Bc_B;               ///< inertia about the mass center, in B
+
+  MassProperties() = default;
+  /// Throws std::invalid_argument for a negative or non-finite mass.
+  MassProperties(double mass, const Vec3& p_BBc, const Inertia& I_Bc_B);
+  /// Inertia about the body origin Bo, in B.
+  Inertia inertiaAboutOrigin() const { return I_Bc_B.shiftFromMassCenter(-p_BBc, mass); }
+};
+
+/// Spatial inertia about a point O (the body origin), expressed in some frame:
+///   M = [ I_O      m [c]x ]
+///       [ -m [c]x  m 1    ]   with c the mass center measured from O.
+/// Then the spatial momentum about O is M * [w; v_O].
+struct SpatialInertia {
+  double mass = 0;
+  Vec3 c = Vec3::Zero();       ///< mass center from O
+  Mat33 I_O = Mat33::Zero();   ///< rotational inertia about O
+
+  SpatialMat toMatrix() const;
+  SpatialVec operator*(const SpatialVec& V) const {
+    const Vec3 w = V.head<3>(), v = V.tail<3>();
+    return spatialVec(I_O * w + mass * c.cross(v), mass * v - mass * c.cross(w));
+  }
+};
+
+/// Symmetric 6x6 articulated-body inertia P = [A B; B^T C] with A, C symmetric.
+struct ArticulatedInertia {
+  Mat33 A = Mat33::Zero();
+  Mat33 B = Mat33::Zero();
+  Mat33 C = Mat33::Zero();
+
+  static ArticulatedInertia fromSpatialInertia(const SpatialInertia& M);
+  SpatialMat toMatrix() const;
+  SpatialVec operator*(const SpatialVec& V) const {
+    const Vec3 w = V.head<3>(), v = V.tail<3>();
+    return spatialVec(A * w + B * v, B.transpose() * w + C * v);
+  }
+  /// phi(p) P phi(p)^T: the same articulated inertia taken about a point moved
+  /// by -p, i.e. from child origin Bo to parent origin Po with p = p_PoBo.
+  ArticulatedInertia shiftedToParent(const Vec3& p_PoBo) const;
+};
+
+}  // namespace sinew

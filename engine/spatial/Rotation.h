@@ -1,0 +1,78 @@
+#pragma once
+// Rotation: a 3x3 orthonormal matrix R_AB whose columns are B's axes expressed in A
+// (guide 5.4.3). Built from angle sequences, axis-angle or quaternions, and
+// converted back. Construction always yields an orthonormal matrix.
+#include <array>
+
+#include "engine/spatial/Spatial.h"
+
+namespace sinew {
+
+enum class Axis { X = 0, Y = 1, Z = 2 };
+
+/// Unit quaternion [w, x, y, z] (scalar first, as Simbody's Quaternion).
+using Quaternion = Vec4;
+
+class Rotation {
+ public:
+  /// The identity.
+  Rotation() : m_(Mat33::Identity()) {}
+
+  /// Wraps a matrix that is already orthonormal to working precision; throws
+  /// std::invalid_argument if it is not (||R^T R - 1|| > 1e-9 or det < 0).
+  static Rotation fromMatrix(const Mat33& R);
+  /// Nearest orthonormal matrix to an approximate one (polar decomposition).
+  static Rotation fromApproximateMatrix(const Mat33& R);
+
+  static Rotation aboutAxis(Axis axis, double angle);
+  /// Rotation by `angle` about a unit or non-unit direction (normalized; a zero
+  /// direction throws std::invalid_argument).
+  static Rotation aboutDirection(const Vec3& direction, double angle);
+  /// Body-fixed sequence: R = R(a1, q1) * R(a2, q2) * R(a3, q3) (each axis of
+  /// the frame already turned by the previous rotations). Any 3 axes with
+  /// a1 != a2 and a2 != a3 (Euler and Cardan/Bryant sequences).
+  static Rotation bodyFixed(const std::array<Axis, 3>& axes, const Vec3& angles);
+  /// Space-fixed sequence: rotations about the fixed axes a1, then a2, then a3:
+  /// R = R(a3, q3) * R(a2, q2) * R(a1, q1).
+  static Rotation spaceFixed(const std::array<Axis, 3>& axes, const Vec3& angles);
+  static Rotation bodyFixedXYZ(const Vec3& angles) {
+    return bodyFixed({Axis::X, Axis::Y, Axis::Z}, angles);
+  }
+  /// From a quaternion [w x y z]; normalized first (zero throws).
+  static Rotation fromQuaternion(const Quaternion& q);
+
+  /// Angles (q1, q2, q3) of a body-fixed sequence reproducing this rotation.
+  /// For Cardan sequences q2 is in [-pi/2, pi/2]; for Euler sequences in [0, pi].
+  /// At a singularity (gimbal lock) q3 is set to 0.
+  Vec3 toBodyFixed(const std::array<Axis, 3>& axes) const;
+  Vec3 toSpaceFixed(const std::array<Axis, 3>& axes) const;
+  Vec3 toBodyFixedXYZ() const { return toBodyFixed({Axis::X, Axis::Y, Axis::Z}); }
+  /// Unit quaternion with w >= 0.
+  Quaternion toQuaternion() const;
+  /// [angle; unit axis] with angle in [0, pi]; axis (1,0,0) for the identity.
+  Vec4 toAngleAxis() const;
+
+  const Mat33& matrix() const { return m_; }
+  Vec3 x() const { return m_.col(0); }
+  Vec3 y() const { return m_.col(1); }
+  Vec3 z() const { return m_.col(2); }
+  Rotation transpose() const { return Rotation(m_.transpose(), Trusted{}); }
+  Rotation inverse() const { return transpose(); }
+
+  friend Rotation operator*(const Rotation& R_AB, const Rotation& R_BC) {
+    return Rotation(R_AB.m_ * R_BC.m_, Trusted{});
+  }
+  friend Vec3 operator*(const Rotation& R_AB, const Vec3& v_B) { return R_AB.m_ * v_B; }
+
+  /// Largest deviation of R^T R from the identity (0 for a perfect rotation).
+  double orthonormalityError() const;
+
+ private:
+  struct Trusted {};
+  Rotation(const Mat33& m, Trusted) : m_(m) {}
+  Mat33 m_;
+
+  friend class Transform;
+};
+
+}  // namespace sinew

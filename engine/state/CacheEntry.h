@@ -1,0 +1,31 @@
+#pragma once
+// Type-erased, copyable values stored in a State's realization cache. Each
+// value is allocated once when the State is made and updated in place.
+#include <memory>
+
+namespace sinew {
+
+class CacheEntryBase {
+ public:
+  virtual ~CacheEntryBase() = default;
+  virtual std::unique_ptr<CacheEntryBase> clone() const = 0;
+};
+
+template <class T>
+class CacheValue final : public CacheEntryBase {
+ public:
+  explicit CacheValue(T v) : value(std::move(v)) {}
+  std::unique_ptr<CacheEntryBase> clone() const override {
+    return std::make_unique<CacheValue<T>>(value);
+  }
+  T value;
+};
+
+/// Typed handle to a cache entry.
+template <class T>
+struct CacheIndex {
+  int index = -1;
+  bool isValid() const { return index >= 0; }
+};
+
+}  // namespace sinew

@@ -1,0 +1,192 @@
+#include "engine/state/State.h"
+
+#include <sstream>
+#include <stdexcept>
+
+namespace sinew {
+namespace {
+
+void requireSize(const char* caller, const char* what, Eigen::Index got, Eigen::Index expected) {
+  if (got == expected) return;
+  std::ostringstream out;
+  out << caller << ": " << what << " has the wrong size; got " << got << ", expected "
+      << expected << "; size it from the State (nq(), nu(), nz())";
+  throw std::invalid_argument(out.str());
+}
+
+void requireIndex(const char* caller, int i, size_t size) {
+  if (i >= 0 && static_cast<size_t>(i) < size) return;
+  std::ostringstream out;
+  out << caller << ": index " << i << " is out of range; expected 0 <= index < " << size;
+  throw std::out_of_range(out.str());
+}
+
+}  // namespace
+
+int StateLayout::addZ(const std::string& name, double defaultValue) {
+  zNames.push_back(name);
+  zDefaults.conservativeResize(zDefaults.size() + 1);
+  zDefaults(zDefaults.size() - 1) = defaultValue;
+  return static_cast<int>(zNames.size()) - 1;
+}
+
+int StateLayout::addInstanceParameter(const std::string& name, double defaultValue) {
+  instanceNames.push_back(name);
+  instanceDefaults.push_back(defaultValue);
+  return static_cast<int>(instanceNames.size()) - 1;
+}
+
+int StateLayout::addDiscreteVariable(DiscreteVariableInfo info) {
+  if (info.invalidates <= Stage::Model)
+    throw std::invalid_argument("StateLayout::addDiscreteVariable: discrete variable '" +
+                                info.name + "' must invalidate Instance or a later stage");
+  discrete.push_back(std::move(info));
+  return static_cast<int>(discrete.size()) - 1;
+}
+
+State::State(std::shared_ptr<const StateLayout> layout, std::uint64_t systemId)
+    : layout_(std::move(layout)), systemId_(systemId) {
+  const StateLayout& l = *layout_;
+  q_ = Vector::Zero(l.nq);
+  u_ = Vector::Zero(l.nu);
+  z_ = l.zDefaults;
+  qdot_ = Vector::Zero(l.nq);
+  udot_ = Vector::Zero(l.nu);
+  zdot_ = Vector::Zero(z_.size());
+  instance_ = l.instanceDefaults;
+  for (const DiscreteVariableInfo& d : l.discrete) discrete_.push_back(d.defaultValue);
+  for (const CacheEntryInfo& c : l.cache) cache_.push_back(c.prototype->clone());
+  cacheValid_.assign(cache_.size(), 0);
+  stage_ = Stage::Model;
+}
+
+State::State(const State& other)
+    : layout_(other.layout_),
+      systemId_(other.systemId_),
+      time_(other.time_),
+      q_(other.q_),
+      u_(other.u_),
+      z_(other.z_),
+      instance_(other.instance_),
+      discrete_(other.discrete_),
+      qdot_(other.qdot_),
+      udot_(other.udot_),
+      zdot_(other.zdot_),
+      cacheValid_(other.cacheValid_),
+      stage_(other.stage_) {
+  cache_.reserve(other.cache_.size());
+  for (const auto& entry : other.cache_) cache_.push_back(entry->clone());
+}
+
+State& State::operator=(const State& other) {
+  if (this != &other) {
+    State copy(other);
+    *this = std::move(copy);
+  }
+  return *this;
+}
+
+void State::setTime(double t) {
+  time_ = t;
+  backUpTo(Stage::Instance);
+}
+
+void State::setQ(const Vector& q) {
+  requireSize("State::setQ", "q", q.size(), q_.size());
+  q_ = q;
+  backUpTo(Stage::Time);
+}
+
+void State::setU(const Vector& u) {
+  requireSize("State::setU", "u", u.size(), u_.size());
+  u_ = u;
+  backUpTo(Stage::Position);
+}
+
+void State::setZ(const Vector& z) {
+  requireSize("State::setZ", "z", z.size(), z_.size());
+  z_ = z;
+  backUpTo(Stage::Velocity);
+}
+
+const Vector& State::getQDot() const {
+  requireStage(Stage::Velocity, "State::getQDot");
+  return qdot_;
+}
+
+const Vector& State::getUDot() const {
+  requireStage(Stage::Acceleration, "State::getUDot");
+  return udot_;
+}
+
+const Vector& State::getZDot() const {
+  requireStage(Stage::Acceleration, "State::getZDot");
+  return zdot_;
+}
+
+double State::getInstanceParameter(int i) const {
+  requireIndex("State::getInstanceParameter", i, instance_.size());
+  return instance_[i];
+}
+
+void State::setInstanceParameter(int i, double value) {
+  requireIndex("State::setInstanceParameter", i, instance_.size());
+  instance_[i] = value;
+  backUpTo(Stage::Model);
+}
+
+const Vector& State::getDiscreteVariable(int i) const {
+  requireIndex("State::getDiscreteVariable", i, discrete_.size());
+  return discrete_[i];
+}
+
+Vector& State::updDiscreteVariable(int i) {
+  requireIndex("State::updDiscreteVariable", i, discrete_.size());
+  backUpTo(previous(layout_->discrete[i].invalidates));
+  return discrete_[i];
+}
+
+const DiscreteVariableInfo& State::getDiscreteVariableInfo(int i) const {
+  requireIndex("State::getDiscreteVariableInfo", i, discrete_.size());
+  return layout_->discrete[i];
+}
+
+bool State::isCacheEntryValid(int i) const {
+  return cacheValid_[checkedCacheIndex(i)] != 0 && stage_ >= layout_->cache[i].dependsOn;
+}
+
+void State::markCacheEntryValid(int i) const {
+  const CacheEntryInfo& info = layout_->cache[checkedCacheIndex(i)];
+  if (stage_ < info.dependsOn) {
+    std::ostringstream out;
+    out << "State::markCacheEntryValid: cache entry '" << info.name << "' depends on stage "
+        << stageName(info.dependsOn) << " but the state is at " << stageName(stage_)
+        << "; realize to " << stageName(info.dependsOn) << " before computing it";
+    throw std::logic_error(out.str());
+  }
+  cacheValid_[i] = 1;
+}
+
+void State::backUpTo(Stage s) const {
+  if (stage_ <= s) return;
+  stage_ = s;
+  if (!layout_) return;
+  const auto& infos = layout_->cache;
+  for (size_t i = 0; i < infos.size(); ++i)
+    if (infos[i].dependsOn > s) cacheValid_[i] = 0;
+}
+
+int State::checkedCacheIndex(int i) const {
+  requireIndex("State cache access", i, cache_.size());
+  return i;
+}
+
+void State::throwStageError(Stage required, const char* caller) const {
+  std::ostringstream out;
+  out << caller << " requires the state realized to stage " << stageName(required)
+      << "; it is at stage " << stageName(stage_) << "; call system.realize(state, Stage::"
+      << stageName(required) << ") first";
+  throw std::logic_error(out.str());
+}
+
+}  // namespace sinew

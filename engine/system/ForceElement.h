@@ -1,0 +1,46 @@
+#pragma once
+// A force element (guide 5.7.2's force subsystems): it may allocate state
+// variables, discrete variables, instance parameters and cache entries in
+// every State when the System is built, and adds body spatial forces and
+// mobility forces at the Dynamics stage. Elements are immutable once the
+// System is built: everything that varies lives in the State.
+#include <string>
+#include <vector>
+
+#include "engine/state/State.h"
+#include "engine/tree/MultibodyTree.h"
+
+namespace sinew {
+
+/// Where a force element writes its forces at the Dynamics stage.
+struct ForceAccumulator {
+  std::vector<SpatialVec>& bodyForces_G;  ///< per body, about Bo, in G
+  Vector& mobilityForces;                 ///< per mobility (size nu)
+};
+
+class ForceElement {
+ public:
+  explicit ForceElement(std::string name) : name_(std::move(name)) {}
+  virtual ~ForceElement() = default;
+  const std::string& getName() const { return name_; }
+
+  /// Topology: reserve this element's variables and cache entries.
+  virtual void allocate(StateLayout&) {}
+  virtual void realizeInstance(const MultibodyTree&, const State&) const {}
+  virtual void realizeTime(const MultibodyTree&, const State&) const {}
+  virtual void realizePosition(const MultibodyTree&, const State&) const {}
+  virtual void realizeVelocity(const MultibodyTree&, const State&) const {}
+  /// Dynamics: add this element's forces.
+  virtual void calcForces(const MultibodyTree& tree, const State& s,
+                          ForceAccumulator& forces) const = 0;
+  /// Position stage: stored energy (0 for dissipative or non-conservative elements).
+  virtual double calcPotentialEnergy(const MultibodyTree&, const State&) const { return 0; }
+  /// Acceleration: time derivatives of this element's z variables (written into zdot).
+  virtual void calcZDot(const MultibodyTree&, const State&, Vector& /*zdot*/) const {}
+  virtual void realizeReport(const MultibodyTree&, const State&) const {}
+
+ private:
+  std::string name_;
+};
+
+}  // namespace sinew

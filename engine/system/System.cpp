@@ -1,0 +1,115 @@
+#include "engine/system/System.h"
+
+#include <stdexcept>
+
+namespace sinew {
+
+MultibodyTree& System::updTree() {
+  if (isBuilt())
+    throw std::logic_error("System::updTree: the system is built and its tree is frozen");
+  return tree_;
+}
+
+void System::addForceElement(std::unique_ptr<ForceElement> element) {
+  if (isBuilt())
+    throw std::logic_error("System::addForce: cannot add force '" + element->getName() +
+                           "'; the system is already built");
+  forces_.push_back(std::move(element));
+}
+
+void System::buildSystem() {
+  if (isBuilt()) throw std::logic_error("System::buildSystem: the system is already built");
+  auto layout = std::make_shared<StateLayout>();
+  tree_.finalize(*layout);
+  for (auto& f : forces_) f->allocate(*layout);
+  AppliedForcesCache applied;
+  applied.bodyForces_G.assign(tree_.getNumBodies(), SpatialVec::Zero());
+  applied.mobilityForces = Vector::Zero(tree_.nu());
+  forcesIndex_ = layout->addCacheEntry("applied forces", Stage::Dynamics, std::move(applied));
+  layout_ = std::move(layout);
+}
+
+const StateLayout& System::getLayout() const {
+  if (!isBuilt()) throw std::logic_error("System::getLayout: call buildSystem() first");
+  return *layout_;
+}
+
+State System::makeState() const {
+  if (!isBuilt()) throw std::logic_error("System::makeState: call buildSystem() first");
+  State s(layout_, reinterpret_cast<std::uintptr_t>(layout_.get()));
+  tree_.setDefaultQ(s.updQ());
+  return s;
+}
+
+void System::requireOwnState(const State& s, const char* caller) const {
+  if (!isBuilt() || s.systemId() != reinterpret_cast<std::uintptr_t>(layout_.get()))
+    throw std::invalid_argument(std::string(caller) +
+                                ": the State was not made by this System; use System::makeState()");
+}
+
+void System::realize(const State& s, Stage stage) const {
+  requireOwnState(s, "System::realize");
+  while (s.getStage() < stage) {
+    const Stage nextStage = next(s.getStage());
+    realizeStage(s, nextStage);
+    s.advanceTo(nextStage);
+  }
+}
+
+void System::realizeStage(const State& s, Stage stage) const {
+  switch (stage) {
+    case Stage::Empty:
+    case Stage::Topology:
+    case Stage::Model:
+      break;
+    case Stage::Instance:
+      for (const auto& f : forces_) f->realizeInstance(tree_, s);
+      break;
+    case Stage::Time:
+      for (const auto& f : forces_) f->realizeTime(tree_, s);
+      break;
+    case Stage::Position:
+      tree_.realizePosition(s);
+      for (const auto& f : forces_) f->realizePosition(tree_, s);
+      break;
+    case Stage::Velocity:
+      tree_.realizeVelocity(s);
+      tree_.calcQDot(s, s.getU(), s.updQDotCache());
+      for (const auto& f : forces_) f->realizeVelocity(tree_, s);
+      break;
+    case Stage::Dynamics: {
+      AppliedForcesCache& applied = s.updCacheEntry(forcesIndex_);
+      for (auto& F : applied.bodyForces_G) F.setZero();
+      applied.mobilityForces.setZero();
+      ForceAccumulator accumulator{applied.bodyForces_G, applied.mobilityForces};
+      for (const auto& f : forces_) f->calcForces(tree_, s, accumulator);
+      break;
+    }
+    case Stage::Acceleration: {
+      const AppliedForcesCache& applied = s.getCacheEntry(forcesIndex_);
+      tree_.realizeAcceleration(s, applied.mobilityForces, applied.bodyForces_G,
+                                s.updUDotCache());
+      Vector& zdot = s.updZDotCache();
+      zdot.setZero();
+      for (const auto& f : forces_) f->calcZDot(tree_, s, zdot);
+      break;
+    }
+    case Stage::Report:
+      for (const auto& f : forces_) f->realizeReport(tree_, s);
+      break;
+  }
+}
+
+const AppliedForcesCache& System::getAppliedForces(const State& s) const {
+  s.requireStage(Stage::Dynamics, "System::getAppliedForces");
+  return s.getCacheEntry(forcesIndex_);
+}
+
+double System::calcPotentialEnergy(const State& s) const {
+  s.requireStage(Stage::Position, "System::calcPotentialEnergy");
+  double pe = 0;
+  for (const auto& f : forces_) pe += f->calcPotentialEnergy(tree_, s);
+  return pe;
+}
+
+}  // namespace sinew

@@ -1,0 +1,70 @@
+#pragma once
+// A System: the matter subsystem (the multibody tree) plus force elements.
+// Build it, call buildSystem() (realizes Topology: the structure is frozen and
+// every State layout fixed), then make States and realize them. A built
+// System is const: many States can be realized on many threads at once.
+#include <memory>
+#include <vector>
+
+#include "engine/system/ForceElement.h"
+
+namespace sinew {
+
+/// Dynamics-stage results: the total applied forces.
+struct AppliedForcesCache {
+  std::vector<SpatialVec> bodyForces_G;
+  Vector mobilityForces;
+};
+
+class System {
+ public:
+  System() = default;
+  System(const System&) = delete;
+  System& operator=(const System&) = delete;
+
+  MultibodyTree& updTree();
+  const MultibodyTree& getTree() const { return tree_; }
+
+  /// Adds a force element; the System owns it. Returns a reference that stays valid.
+  template <class F>
+  F& addForce(std::unique_ptr<F> element) {
+    F& ref = *element;
+    addForceElement(std::move(element));
+    return ref;
+  }
+  template <class F, class... Args>
+  F& addForce(Args&&... args) {
+    return addForce(std::make_unique<F>(std::forward<Args>(args)...));
+  }
+  int getNumForces() const { return static_cast<int>(forces_.size()); }
+  const ForceElement& getForce(int i) const { return *forces_.at(i); }
+
+  /// Realizes Topology: freezes the tree and the force set, fixes the layout.
+  void buildSystem();
+  bool isBuilt() const { return layout_ != nullptr; }
+  const StateLayout& getLayout() const;
+
+  /// A new State at its defaults (default q, zero u, default z), at stage Model.
+  State makeState() const;
+  /// Computes every stage up to `stage` that is not already valid.
+  void realize(const State& s, Stage stage) const;
+
+  const AppliedForcesCache& getAppliedForces(const State& s) const;
+  double calcPotentialEnergy(const State& s) const;
+  double calcKineticEnergy(const State& s) const { return tree_.calcKineticEnergy(s); }
+  double calcEnergy(const State& s) const { return calcKineticEnergy(s) + calcPotentialEnergy(s); }
+
+  /// Throws std::invalid_argument when `s` was not made by this System.
+  void requireOwnState(const State& s, const char* caller) const;
+
+ private:
+  void addForceElement(std::unique_ptr<ForceElement> element);
+  void realizeStage(const State& s, Stage stage) const;
+
+  MultibodyTree tree_;
+  std::vector<std::unique_ptr<ForceElement>> forces_;
+  std::shared_ptr<const StateLayout> layout_;
+  CacheIndex<AppliedForcesCache> forcesIndex_;
+};
+
+}  // namespace sinew

@@ -1,0 +1,122 @@
+#include "engine/tree/MultibodyTree.h"
+
+#include <sstream>
+#include <stdexcept>
+
+namespace sinew {
+
+MultibodyTree::MultibodyTree() {
+  Body ground;
+  ground.name = "ground";
+  ground.parent = BodyIndex(-1);
+  ground.mobilizer = WeldMobilizer{};
+  bodies_.push_back(std::move(ground));
+}
+
+BodyIndex MultibodyTree::addBody(const std::string& name, BodyIndex parent,
+                                 const Transform& X_PF, const Mobilizer& mobilizer,
+                                 const Transform& X_BM, const MassProperties& massProperties) {
+  if (finalized_)
+    throw std::logic_error("MultibodyTree::addBody: cannot add body '" + name +
+                           "'; the tree is finalized (its System is built)");
+  if (parent.value < 0 || parent.value >= getNumBodies()) {
+    std::ostringstream out;
+    out << "MultibodyTree::addBody: body '" << name << "' has unknown parent index "
+        << parent.value << "; expected 0 (ground) to " << getNumBodies() - 1;
+    throw std::invalid_argument(out.str());
+  }
+  for (const Body& b : bodies_)
+    if (b.name == name)
+      throw std::invalid_argument("MultibodyTree::addBody: a body named '" + name +
+                                  "' already exists; body names must be unique");
+  Body body;
+  body.name = name;
+  body.parent = parent;
+  body.mobilizer = mobilizer;
+  body.X_PF = X_PF;
+  body.X_BM = X_BM;
+  body.X_MB = X_BM.inverse();
+  body.massProperties = massProperties;
+  body.I_Bo_B = massProperties.inertiaAboutOrigin();
+  body.nq = mobilizerNq(mobilizer);
+  body.nu = mobilizerNu(mobilizer);
+  const BodyIndex index(getNumBodies());
+  bodies_[parent].children.push_back(index);
+  bodies_.push_back(std::move(body));
+  return index;
+}
+
+void MultibodyTree::finalize(StateLayout& layout) {
+  if (finalized_) throw std::logic_error("MultibodyTree::finalize: already finalized");
+  nq_ = nu_ = 0;
+  for (Body& b : bodies_) {
+    b.qStart = nq_;
+    b.uStart = nu_;
+    nq_ += b.nq;
+    nu_ += b.nu;
+  }
+  layout.nq += nq_;
+  layout.nu += nu_;
+  const size_t n = bodies_.size();
+  TreeCache cache;
+  cache.position.resize(n);
+  cache.velocity.resize(n);
+  cache.acceleration.resize(n);
+  cache.scratchForces.resize(n);
+  cache.scratchMotions.resize(n);
+  cache.epsilon = Vector::Zero(nu_);
+  cacheIndex_ = layout.addCacheEntry("tree", Stage::Position, std::move(cache));
+  ArticulatedInertiaCache articulated;
+  articulated.bodies.resize(n);
+  articulatedIndex_ = layout.addCacheEntry("articulated inertias", Stage::Position,
+                                           std::move(articulated));
+  MassMatrixCache massMatrix;
+  massMatrix.M = Matrix::Zero(nu_, nu_);
+  massMatrixIndex_ = layout.addCacheEntry("mass matrix", Stage::Position, std::move(massMatrix));
+  finalized_ = true;
+}
+
+void MultibodyTree::requireFinalized(const char* caller) const {
+  if (!finalized_)
+    throw std::logic_error(std::string(caller) +
+                           ": the tree is not finalized; build its System first");
+}
+
+BodyIndex MultibodyTree::findBody(const std::string& name) const {
+  for (int i = 0; i < getNumBodies(); ++i)
+    if (bodies_[i].name == name) return BodyIndex(i);
+  std::string known;
+  for (const Body& b : bodies_) known += (known.empty() ? "" : ", ") + b.name;
+  throw std::invalid_argument("MultibodyTree::findBody: no body named '" + name +
+                              "'; known bodies: " + known);
+}
+
+void MultibodyTree::setDefaultQ(Vector& q) const {
+  for (const Body& b : bodies_)
+    std::visit([&](const auto& m) { m.setDefaultQ(q.data() + b.qStart); }, b.mobilizer);
+}
+
+bool MultibodyTree::normalizeQ(Vector& q) const {
+  bool any = false;
+  for (const Body& b : bodies_)
+    any |= std::visit([&](const auto& m) { return m.normalizeQ(q.data() + b.qStart); },
+                      b.mobilizer);
+  return any;
+}
+
+const Transform& MultibodyTree::getBodyTransform(const State& s, BodyIndex b) const {
+  s.requireStage(Stage::Position, "MultibodyTree::getBodyTransform");
+  return getCache(s).position.at(b).X_GB;
+}
+
+const SpatialVec& MultibodyTree::getBodyVelocity(const State& s, BodyIndex b) const {
+  s.requireStage(Stage::Velocity, "MultibodyTree::getBodyVelocity");
+  return getCache(s).velocity.at(b).V_GB;
+}
+
+const SpatialVec& MultibodyTree::getBodyAcceleration(const State& s, BodyIndex b) const {
+  s.requireStage(Stage::Acceleration, "MultibodyTree::getBodyAcceleration");
+  return getCache(s).acceleration.at(b).A_GB;
+}
+
+}  // namespace sinew

@@ -1,0 +1,56 @@
+# Tests: doctest suites registered with CTest, one CTest test per TEST_CASE.
+#
+#   sinew_engine_tests     tests/main.cpp + every tests/engine/**/*.cpp (globbed)
+#   sinew_oracle_tests     tests/oracle/*.cpp against Simbody (tests/oracle/CMakeLists.txt)
+#   consumer_find_package  installs this build and builds tests/consumer against it
+#
+# Test files need no CMake edit: add tests/engine/<folder>/<Name>Test.cpp and rebuild.
+# Test data lives in tests/data; sources find it through SINEW_TEST_DATA_DIR.
+find_package(doctest REQUIRED)
+include(doctest)   # doctest_discover_tests(), shipped with the doctest package
+
+set(SINEW_TEST_DATA_DIR "${PROJECT_SOURCE_DIR}/tests/data")
+
+# sinew_add_test_suite(<area>): executable sinew_<area>_tests from tests/main.cpp
+# and tests/<area>/**/*.cpp, linked to Sinew::<area>. An executable with no test
+# case yet is fine: discovery then registers no test.
+function(sinew_add_test_suite area)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp")
+  set(target sinew_${area}_tests)
+  add_executable(${target} main.cpp ${sources})
+  target_link_libraries(${target} PRIVATE Sinew::${area} doctest::doctest)
+  target_compile_definitions(${target} PRIVATE
+    SINEW_TEST_DATA_DIR="${SINEW_TEST_DATA_DIR}")
+  sinew_warnings(${target})
+  doctest_discover_tests(${target}
+    WORKING_DIRECTORY "${PROJECT_BINARY_DIR}")
+endfunction()
+
+# One suite per area library that exists (engine today).
+foreach(area IN LISTS SINEW_AREAS)
+  if(TARGET sinew_${area})
+    sinew_add_test_suite(${area})
+  endif()
+endforeach()
+
+# Oracle tests against Simbody, when Simbody is installed.
+find_package(Simbody QUIET)
+if(Simbody_FOUND)
+  add_subdirectory(oracle)
+else()
+  message(STATUS "Sinew: Simbody not found; oracle tests (tests/oracle) are not built")
+endif()
+
+# The installed package works for an outside project: find_package(Sinew) and
+# link Sinew::engine. Needs the libraries built, which they are when ctest runs.
+string(REPLACE ";" " " consumer_flags "${SINEW_EXTRA_FLAGS}")
+add_test(NAME consumer_find_package
+  COMMAND "${CMAKE_COMMAND}"
+    "-DSINEW_BUILD_DIR=${PROJECT_BINARY_DIR}"
+    "-DSINEW_CONFIG=$<CONFIG>"
+    "-DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer"
+    "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer"
+    "-DCXX_COMPILER=${CMAKE_CXX_COMPILER}"
+    "-DEXTRA_FLAGS=${consumer_flags}"
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/consumer/RunConsumerTest.cmake")
+set_tests_properties(consumer_find_package PROPERTIES TIMEOUT 600)

@@ -7,15 +7,22 @@
 namespace sinew {
 namespace {
 
+// Kinds whose H_FM does not depend on q, so (dH/dt) u vanishes.
+template <class Mob>
+inline constexpr bool kHasConstantH =
+    std::is_same_v<Mob, WeldMobilizer> || std::is_same_v<Mob, PinMobilizer> ||
+    std::is_same_v<Mob, SliderMobilizer> || std::is_same_v<Mob, ScrewMobilizer> ||
+    std::is_same_v<Mob, TranslationMobilizer>;
+
 // Inputs: the body's q, its parent's pose. Outputs: X_GB, the shift vectors,
 // H_GB (the mobility velocities about Bo in G) and the spatial inertia in G.
 template <class Mob>
 void positionKernel(const Mob& mob, const Body& body, const double* q,
                     const BodyPositionCache& parent, BodyPositionCache& out) {
   const double* qb = q + body.qStart;
-  const Transform X_GF = parent.X_GB * body.X_PF;
+  const Transform X_GF = body.X_PFIsIdentity ? parent.X_GB : parent.X_GB * body.X_PF;
   const Transform X_GM = X_GF * mob.calcX_FM(qb);
-  out.X_GB = X_GM * body.X_MB;
+  out.X_GB = body.X_BMIsIdentity ? X_GM : X_GM * body.X_MB;
   out.R_GF = X_GF.R().matrix();
   out.p_MoBo_G = out.X_GB.p() - X_GM.p();
   out.p_PoMo_G = X_GM.p() - parent.X_GB.p();
@@ -59,12 +66,15 @@ void velocityKernel(const Mob& mob, const Body& body, const double* q, const dou
   const Vec3 w_FM = V_rel.head<3>();
   const Vec3 v_FM = V_rel.tail<3>() - w_FM.cross(pc.p_MoBo_G);
   out.V_FM_G = spatialVec(w_FM, v_FM);
-  const SpatialVec HDotU_F = mob.calcHDotU_FM(q + body.qStart, u + body.uStart);
-  const Vec3 alphaBias = w_P.cross(w_FM) + pc.R_GF * HDotU_F.head<3>();
+  Vec3 alphaBias = w_P.cross(w_FM);
+  Vec3 linearBias = w_P.cross(w_P.cross(pc.p_PoMo_G) + 2.0 * v_FM);
+  if constexpr (!kHasConstantH<Mob>) {
+    const SpatialVec HDotU_F = mob.calcHDotU_FM(q + body.qStart, u + body.uStart);
+    alphaBias += pc.R_GF * HDotU_F.head<3>();
+    linearBias += pc.R_GF * HDotU_F.tail<3>();
+  }
   const Vec3 w_B = angular(out.V_GB);
-  const Vec3 linearBias = w_P.cross(w_P.cross(pc.p_PoMo_G)) + 2.0 * w_P.cross(v_FM) +
-                          pc.R_GF * HDotU_F.tail<3>() + alphaBias.cross(pc.p_MoBo_G) +
-                          w_B.cross(w_B.cross(pc.p_MoBo_G));
+  linearBias += alphaBias.cross(pc.p_MoBo_G) + w_B.cross(w_B.cross(pc.p_MoBo_G));
   out.coriolis_G = spatialVec(alphaBias, linearBias);
 
   const SpatialInertia& M = pc.M_Bo_G;

@@ -1,9 +1,11 @@
 #include "engine/math/GCVSpline.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <Eigen/Dense>
 #include <Eigen/SparseCore>
@@ -77,6 +79,42 @@ struct Assembly {
   }
 };
 
+// Knot derivatives z (see the top of the file), or empty for m = 1.
+Eigen::VectorXd solveKnotDerivatives(int m, const std::vector<double>& x,
+                                     const std::vector<double>& y, const Eigen::MatrixXd& P,
+                                     double H) {
+  const int q = m - 1, n = static_cast<int>(x.size());
+  if (q == 0) return Eigen::VectorXd();
+  const Eigen::MatrixXd Q = hermiteRightEnd(m, P);
+  Assembly s{m, q, x, y, H, {}, Eigen::VectorXd::Zero(n * q)};
+  for (int j = m; j <= 2 * m - 2; ++j) {
+    const int e = j - m;
+    s.addPiece(e, 0, P.row(e), 1.0);  // s^(j)(x_0) = 0
+    for (int i = 1; i + 1 < n; ++i) {  // s^(j) continuous at x_i
+      s.addPiece(i * q + e, i - 1, Q.row(e), std::pow(s.rho(i - 1), -j));
+      s.addPiece(i * q + e, i, P.row(e), -std::pow(s.rho(i), -j));
+    }
+    s.addPiece((n - 1) * q + e, n - 2, Q.row(e), 1.0);  // s^(j)(x_{n-1}) = 0
+  }
+  Eigen::SparseMatrix<double> A(n * q, n * q);
+  A.setFromTriplets(s.entries.begin(), s.entries.end());
+  Eigen::VectorXd rowMax = Eigen::VectorXd::Zero(n * q);
+  for (int c = 0; c < A.outerSize(); ++c)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(A, c); it; ++it)
+      rowMax(it.row()) = std::max(rowMax(it.row()), std::abs(it.value()));
+  const Eigen::VectorXd scale = rowMax.cwiseInverse();
+  A = scale.asDiagonal() * A;
+  Eigen::SparseLU<Eigen::SparseMatrix<double>> lu(A);
+  Eigen::VectorXd z;
+  if (lu.info() == Eigen::Success) z = lu.solve(scale.cwiseProduct(s.rhs));
+  if (lu.info() != Eigen::Success || !z.allFinite())
+    throw std::invalid_argument("GCVSpline: the spline system is singular; got " +
+                                std::to_string(n) +
+                                " points, expected a solvable fit; check x for nearly "
+                                "repeated values");
+  return z;
+}
+
 }  // namespace
 
 GCVSpline::GCVSpline(int halfOrder, std::vector<double> x, std::vector<double> y,
@@ -102,9 +140,12 @@ void GCVSpline::validate() const {
          ", expected " + std::to_string(x_.size()) + "; omit weights for all 1");
   requireAllFinite("GCVSpline", "weights", w_);
   for (std::size_t i = 0; i < w_.size(); ++i)
-    if (!(w_[i] > 0.0))
-      fail("weights must be positive; got weights[" + std::to_string(i) +
-           "] = " + std::to_string(w_[i]) + ", expected > 0; drop the point instead");
+    if (!(w_[i] > 0.0)) {
+      std::ostringstream msg;
+      msg << "weights must be positive; got weights[" << i << "] = " << w_[i]
+          << ", expected > 0; drop the point instead";
+      fail(msg.str());
+    }
   requireFinite("GCVSpline", "error_variance", errorVariance_);
   if (errorVariance_ != 0.0) {
     std::ostringstream msg;
@@ -116,62 +157,31 @@ void GCVSpline::validate() const {
 }
 
 void GCVSpline::fit() {
-  const int m = m_, q = m - 1, n = static_cast<int>(x_.size());
+  const int m = m_, q = m - 1, n = static_cast<int>(x_.size()), w = 2 * m;
   const double H = (x_.back() - x_.front()) / (n - 1);
   const Eigen::MatrixXd P = hermiteHigh(m);
-  Eigen::VectorXd z = Eigen::VectorXd::Zero(n * q);
-  if (q > 0) {
-    const Eigen::MatrixXd Q = hermiteRightEnd(m, P);
-    Assembly s{m, q, x_, y_, H, {}, Eigen::VectorXd::Zero(n * q)};
-    for (int j = m; j <= 2 * m - 2; ++j) {
-      const int e = j - m;
-      s.addPiece(e, 0, P.row(e), 1.0);  // s^(j)(x_0) = 0
-      for (int i = 1; i + 1 < n; ++i) {  // s^(j) continuous at x_i
-        s.addPiece(i * q + e, i - 1, Q.row(e), std::pow(s.rho(i - 1), -j));
-        s.addPiece(i * q + e, i, P.row(e), -std::pow(s.rho(i), -j));
-      }
-      s.addPiece((n - 1) * q + e, n - 2, Q.row(e), 1.0);  // s^(j)(x_{n-1}) = 0
-    }
-    Eigen::SparseMatrix<double> A(n * q, n * q);
-    A.setFromTriplets(s.entries.begin(), s.entries.end());
-    Eigen::VectorXd rowMax = Eigen::VectorXd::Zero(n * q);
-    for (int c = 0; c < A.outerSize(); ++c)
-      for (Eigen::SparseMatrix<double>::InnerIterator it(A, c); it; ++it)
-        rowMax(it.row()) = std::max(rowMax(it.row()), std::abs(it.value()));
-    const Eigen::VectorXd scale = rowMax.cwiseInverse();
-    A = scale.asDiagonal() * A;
-    Eigen::SparseLU<Eigen::SparseMatrix<double>> lu(A);
-    if (lu.info() == Eigen::Success) z = lu.solve(scale.cwiseProduct(s.rhs));
-    if (lu.info() != Eigen::Success || !z.allFinite())
-      throw std::invalid_argument(
-          "GCVSpline: the spline system is singular; got " + std::to_string(n) +
-          " points, expected a solvable fit; check x for nearly repeated values");
-  }
-  const int w = 2 * m;
+  const Eigen::VectorXd z = solveKnotDerivatives(m, x_, y_, P, H);
+  auto knotDerivative = [&](int knot, int j) { return z(knot * q + j - 1); };  // scaled
   a_.assign(static_cast<std::size_t>((n - 1) * w), 0.0);
   invH_.resize(static_cast<std::size_t>(n - 1));
-  before_.assign(static_cast<std::size_t>(m), 0.0);
-  after_.assign(static_cast<std::size_t>(m), 0.0);
   for (int k = 0; k + 1 < n; ++k) {
     const double rho = (x_[k + 1] - x_[k]) / H;
-    Eigen::VectorXd v(w);
+    Eigen::VectorXd v(w);  // (L, R) of piece k
     v(0) = y_[k];
     v(m) = y_[k + 1];
     for (int j = 1; j < m; ++j) {
-      v(j) = z(k * q + j - 1) * std::pow(rho, j);
-      v(m + j) = z((k + 1) * q + j - 1) * std::pow(rho, j);
+      v(j) = knotDerivative(k, j) * std::pow(rho, j);
+      v(m + j) = knotDerivative(k + 1, j) * std::pow(rho, j);
     }
-    const Eigen::VectorXd high = P * v;
-    double* piece = a_.data() + k * w;
-    for (int j = 0; j < m; ++j) piece[j] = v(j);
-    for (int j = 0; j < m; ++j) piece[m + j] = high(j);
+    Eigen::Map<Eigen::VectorXd> piece(a_.data() + k * w, w);
+    piece << v.head(m), P * v;
     invH_[k] = 1.0 / (x_[k + 1] - x_[k]);
   }
-  before_[0] = y_.front();
-  after_[0] = y_.back();
-  for (int j = 1; j < m; ++j) {
-    before_[j] = z(j - 1) / std::pow(H, j);
-    after_[j] = z((n - 1) * q + j - 1) / std::pow(H, j);
+  before_.assign(static_cast<std::size_t>(m), y_.front());
+  after_.assign(static_cast<std::size_t>(m), y_.back());
+  for (int j = 1; j < m; ++j) {  // s^(j)/j! = z H^-j
+    before_[j] = knotDerivative(0, j) / std::pow(H, j);
+    after_[j] = knotDerivative(n - 1, j) / std::pow(H, j);
   }
 }
 

@@ -133,11 +133,16 @@ SpatialMat ArticulatedInertia::toMatrix() const {
 ArticulatedInertia ArticulatedInertia::shiftedToParent(const Vec3& p) const {
   // phi P phi^T with phi = [1 px; 0 1] (see Spatial.h):
   //   A' = A + px B^T - B px - px C px,  B' = B + px C,  C' = C.
-  const Mat33 px = crossMatrix(p);
-  const Mat33 pxC = px * C;
-  const Mat33 pxBt = px * B.transpose();
+  // Products with px are column cross products: (px M).col(j) = p x M.col(j); and
+  // since C is symmetric, px C px = (px C) px = -(px (px C)^T)^T.
+  Mat33 pxC, pxBt, pxCpx;
+  for (int j = 0; j < 3; ++j) {
+    pxC.col(j) = p.cross(C.col(j));
+    pxBt.col(j) = p.cross(B.row(j).transpose());
+  }
+  for (int j = 0; j < 3; ++j) pxCpx.row(j) = -p.cross(pxC.row(j).transpose()).transpose();
   ArticulatedInertia out;
-  out.A = A + pxBt + pxBt.transpose() - pxC * px;
+  out.A = A + pxBt + pxBt.transpose() - pxCpx;
   out.B = B + pxC;
   out.C = C;
   return out;

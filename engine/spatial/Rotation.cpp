@@ -14,7 +14,7 @@ namespace {
 // fromMatrix accepts ||R^T R - 1||max up to this (Rotation.h).
 constexpr double kOrthonormalityTolerance = 1e-9;
 // Below this value of cos(q2) (Cardan) or sin(q2) (Euler) the sequence is treated
-// as singular (gimbal lock) and the last angle is set to 0. Larger values still
+// as singular (gimbal lock) and q3 is set to 0. Larger values still
 // give angles that reproduce the matrix to working precision; only the split
 // between q1 and q3 becomes ill-conditioned as the singularity is approached.
 constexpr double kGimbalLockTolerance = 16 * std::numeric_limits<double>::epsilon();
@@ -79,15 +79,16 @@ double maxDeviationFromIdentity(const Mat33& R) {
   return (R.transpose() * R - Mat33::Identity()).cwiseAbs().maxCoeff();
 }
 
-// One Newton step of the polar iteration, R <- R (3 - R^T R) / 2: squares the
-// orthonormality error of a nearly orthonormal matrix (Higham 2008, eq. 8.20).
+// One Newton-Schulz step towards the polar factor, R <- R (3 - R^T R) / 2: squares
+// the orthonormality error of a nearly orthonormal matrix (Higham, Functions of
+// Matrices, 2008, ch. 8).
 Mat33 polished(const Mat33& R) {
   return 0.5 * R * (3.0 * Mat33::Identity() - R.transpose() * R);
 }
 
 // The middle angle q2, common to both variants below. Cardan: row i of R is
 // [c2 c3, -e c2 s3, e s2] in the (i, j, k) columns; Euler: [c2, s2 s3, e s2 c3].
-// Returns q2 and writes the non-negative |cos q2| (Cardan) or sin q2 (Euler).
+// Returns q2 and writes cos q2 >= 0 (Cardan) or sin q2 >= 0 (Euler) to offAxis.
 double middleAngle(const Sequence& s, const Mat33& R, double& offAxis) {
   if (s.euler) {
     offAxis = std::hypot(R(s.i, s.j), R(s.i, s.k));
@@ -160,6 +161,8 @@ Rotation Rotation::fromMatrix(const Mat33& R) {
         << ", expected +1; check the handedness of the axes";
     throw std::invalid_argument(out.str());
   }
+  // An accepted matrix may be off by up to 1e-9; one polishing step brings it to
+  // rounding level (it moves an already exact rotation by ~1e-16).
   return Rotation(polished(R), Trusted{});
 }
 

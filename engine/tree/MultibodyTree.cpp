@@ -4,6 +4,13 @@
 #include <stdexcept>
 
 namespace sinew {
+namespace {
+
+bool isIdentity(const Transform& X) {
+  return X.p().isZero(0.0) && X.R().matrix().isIdentity(0.0);
+}
+
+}  // namespace
 
 MultibodyTree::MultibodyTree() {
   Body ground;
@@ -36,6 +43,8 @@ BodyIndex MultibodyTree::addBody(const std::string& name, BodyIndex parent,
   body.X_PF = X_PF;
   body.X_BM = X_BM;
   body.X_MB = X_BM.inverse();
+  body.X_PFIsIdentity = isIdentity(X_PF);
+  body.X_BMIsIdentity = isIdentity(X_BM);
   body.massProperties = massProperties;
   body.I_Bo_B = massProperties.inertiaAboutOrigin();
   body.nq = mobilizerNq(mobilizer);

@@ -30,6 +30,8 @@ struct Body {
   Transform X_PF;            ///< inboard frame F on the parent
   Transform X_BM;            ///< outboard frame M on this body
   Transform X_MB;            ///< X_BM inverse, kept for the passes
+  bool X_PFIsIdentity = false;  ///< lets the position pass skip a composition
+  bool X_BMIsIdentity = false;
   MassProperties massProperties;
   Inertia I_Bo_B;            ///< rotational inertia about Bo, in B
   int qStart = 0, nq = 0, uStart = 0, nu = 0;

@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/SVD>
+
 #include "engine/math/LinearCombination.h"
 #include "engine/math/LinearFunction.h"
 #include "engine/math/PolynomialFunction.h"
@@ -37,6 +39,7 @@ struct OracleErrors {
   double residual = 0;  ///< inverse dynamics at a random udot
   double massMatrix = 0;
   double pose = 0;      ///< max over bodies of |R_GB diff| + |p_GB diff| (absolute)
+  double conditionM = 0;  ///< 2-norm condition number of M (bounds the udot error)
   int states = 0;
 
   void include(const OracleErrors& e) {
@@ -44,13 +47,15 @@ struct OracleErrors {
     residual = std::max(residual, e.residual);
     massMatrix = std::max(massMatrix, e.massMatrix);
     pose = std::max(pose, e.pose);
+    conditionM = std::max(conditionM, e.conditionM);
     states += e.states;
   }
   std::string str() const {
     std::ostringstream out;
     out.precision(2);
     out << std::scientific << "udot " << udot << ", residual " << residual << ", M " << massMatrix
-        << ", pose " << pose << " (max over " << states << " states)";
+        << ", pose " << pose << "; cond(M) " << conditionM << " (max over " << states
+        << " states)";
     return out.str();
   }
 };
@@ -79,6 +84,10 @@ OracleErrors compareAtState(const System& system, oracle::SimbodyModel& simbody,
   Matrix M;
   tree.calcM(s, M);
   e.massMatrix = relativeError(M, simbody.calcM());
+  if (M.size() > 0) {
+    const Vector sigma = Eigen::JacobiSVD<Matrix>(M).singularValues();
+    e.conditionM = sigma[0] / sigma[sigma.size() - 1];
+  }
 
   for (int b = 1; b < tree.getNumBodies(); ++b) {
     const Transform& X = tree.getBodyTransform(s, BodyIndex(b));

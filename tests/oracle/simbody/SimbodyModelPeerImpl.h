@@ -213,12 +213,11 @@ inline void SimbodyModel::Impl::writeState(const Eigen::VectorXd& q, const Eigen
     if (sinewQuat != useEulerAngles) {
       for (int k = 0; k < sinewOrientationNq; ++k) qs[m.simbodyQ + k] = q[m.sinewQ + k];
     } else {
-      SimTK::Rotation R;
-      if (sinewQuat)
-        R = SimTK::Rotation(SimTK::Quaternion(SimTK::Vec4(q[m.sinewQ], q[m.sinewQ + 1],
-                                                          q[m.sinewQ + 2], q[m.sinewQ + 3])));
-      else
-        R.setRotationToBodyFixedXYZ(SimTK::Vec3(q[m.sinewQ], q[m.sinewQ + 1], q[m.sinewQ + 2]));
+      const SimTK::Rotation R =
+          sinewQuat ? SimTK::Rotation(SimTK::Quaternion(SimTK::Vec4(
+                          q[m.sinewQ], q[m.sinewQ + 1], q[m.sinewQ + 2], q[m.sinewQ + 3])))
+                    : SimTK::Rotation(SimTK::BodyRotationSequence, q[m.sinewQ], SimTK::XAxis,
+                                      q[m.sinewQ + 1], SimTK::YAxis, q[m.sinewQ + 2], SimTK::ZAxis);
       if (useEulerAngles) {
         const SimTK::Vec3 angles = R.convertRotationToBodyFixedXYZ();
         for (int k = 0; k < 3; ++k) qs[m.simbodyQ + k] = angles[k];

@@ -105,3 +105,57 @@ TEST_CASE("kinetic energy equals u^T M u / 2 and momentum is consistent") {
   CHECK((linear(h) / tree.calcSystemMass() - tree.calcSystemMassCenterVelocityInGround(s))
             .norm() <= 1e-14);
 }
+
+TEST_CASE("generalized forces of station forces satisfy virtual power: f . v_S = tau . u") {
+  const auto system = buildSystem(randomMixedTree(5, 16));
+  const MultibodyTree& tree = system->getTree();
+  State s = system->makeState();
+  randomizeState(*system, s, 21);
+  system->realize(s, Stage::Velocity);
+  std::mt19937 rng(4);
+  std::vector<SpatialVec> F(tree.getNumBodies(), SpatialVec::Zero());
+  double power = 0;
+  for (int b = 1; b < tree.getNumBodies(); ++b) {
+    const Vec3 p_BS = randomVec3(rng, 0.4), f_G = randomVec3(rng, 2.0), t_G = randomVec3(rng, 1.0);
+    tree.addInStationForce(s, BodyIndex(b), p_BS, f_G, F);
+    tree.addInBodyTorque(s, BodyIndex(b), t_G, F);
+    power += f_G.dot(tree.findStationVelocityInGround(s, BodyIndex(b), p_BS)) +
+             t_G.dot(angular(tree.getBodyVelocity(s, BodyIndex(b))));
+  }
+  Vector tau;
+  tree.multiplyBySystemJacobianTranspose(s, F, tau);
+  CHECK(tau.dot(s.getU()) == doctest::Approx(power).epsilon(1e-12));
+}
+
+TEST_CASE("station kinematics: re-expression round trips and station acceleration") {
+  const auto system = buildSystem(randomMixedTree(6, 10));
+  const MultibodyTree& tree = system->getTree();
+  State s = system->makeState();
+  randomizeState(*system, s, 2);
+  system->realize(s, Stage::Acceleration);
+  const Vec3 p(0.1, -0.2, 0.3), v(1, 2, 3);
+  const BodyIndex a(3), b(7);
+  const Vec3 p_B = tree.findStationLocationInAnotherBody(s, a, p, b);
+  CHECK((tree.findStationLocationInGround(s, b, p_B) - tree.findStationLocationInGround(s, a, p))
+            .norm() < 1e-14);
+  const Vec3 v_B = tree.expressVectorInAnotherBody(s, a, v, b);
+  CHECK((tree.expressVectorInGround(s, b, v_B) - tree.expressVectorInGround(s, a, v)).norm() <
+        1e-14);
+  // Station acceleration equals the finite difference of station velocity along u + h udot.
+  const double h = 1e-6;
+  State plus = s, minus = s;
+  Vector qdot(s.nq());
+  tree.calcQDot(s, s.getU(), qdot);
+  plus.updQ() = s.getQ() + h * qdot;
+  plus.updU() = s.getU() + h * s.getUDot();
+  minus.updQ() = s.getQ() - h * qdot;
+  minus.updU() = s.getU() - h * s.getUDot();
+  tree.normalizeQ(plus.updQ());
+  tree.normalizeQ(minus.updQ());
+  system->realize(plus, Stage::Velocity);
+  system->realize(minus, Stage::Velocity);
+  const Vec3 fd = (tree.findStationVelocityInGround(plus, b, p) -
+                   tree.findStationVelocityInGround(minus, b, p)) / (2 * h);
+  const Vec3 a_S = tree.findStationAccelerationInGround(s, b, p);
+  CHECK((fd - a_S).norm() <= 1e-5 * (1 + a_S.norm()));
+}

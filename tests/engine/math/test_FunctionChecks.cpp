@@ -9,7 +9,7 @@
 
 using namespace sinew;
 
-TEST_CASE("FunctionChecks: findInterval picks [x_k, x_{k+1}) and clamps at the ends") {
+TEST_CASE("FunctionChecks: findInterval picks the knot interval x_k <= x < x_k+1 and clamps at the ends") {
   const std::vector<double> x{0.0, 1.0, 2.0, 4.0};
   CHECK(findInterval(x, -5.0) == 0);
   CHECK(findInterval(x, 0.0) == 0);

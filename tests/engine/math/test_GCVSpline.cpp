@@ -217,7 +217,7 @@ TEST_CASE("GCVSpline: errors") {
                        std::invalid_argument);
 }
 
-TEST_CASE("GCVSpline: weights are kept; clone is an independent deep copy") {
+TEST_CASE("GCVSpline: weights are kept, and clone is an independent deep copy") {
   std::vector<double> w(kX.size(), 2.0);
   auto original = std::make_unique<GCVSpline>(3, kX, kY, w, 0.0);
   CHECK(original->weights() == w);

@@ -127,7 +127,7 @@ TEST_CASE("Rotation: aboutAxis textbook matrices") {
   CHECK(maxAbs(R_AB.inverse().matrix() - R_AB.matrix().transpose()) == 0);
 }
 
-TEST_CASE("Rotation: bodyFixed is the product of aboutAxis; spaceFixed reverses it") {
+TEST_CASE("Rotation: bodyFixed is the product of aboutAxis, and spaceFixed reverses it") {
   Random random(11);
   for (const Sequence& s : allSequences()) {
     CAPTURE(name(s));

@@ -112,4 +112,18 @@ double System::calcPotentialEnergy(const State& s) const {
   return pe;
 }
 
+int System::getNumConstraints() const { return 0; }
+
+ProjectionResult System::projectQ(State& s, double, Vector*) const {
+  requireOwnState(s, "System::projectQ");
+  ProjectionResult result;
+  result.changed = tree_.normalizeQ(s.updQ());
+  return result;
+}
+
+ProjectionResult System::projectU(State& s, double, Vector*) const {
+  requireOwnState(s, "System::projectU");
+  return ProjectionResult{};
+}
+
 }  // namespace sinew

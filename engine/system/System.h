@@ -10,6 +10,14 @@
 
 namespace sinew {
 
+/// Outcome of a projection onto the constraint manifold.
+struct ProjectionResult {
+  bool converged = true;    ///< error below tolerance on return
+  bool changed = false;     ///< the state was modified
+  double finalError = 0;    ///< weighted RMS constraint error on return
+  int iterations = 0;
+};
+
 /// Dynamics-stage results: the total applied forces.
 struct AppliedForcesCache {
   std::vector<SpatialVec> bodyForces_G;
@@ -53,6 +61,17 @@ class System {
   double calcPotentialEnergy(const State& s) const;
   double calcKineticEnergy(const State& s) const { return tree_.calcKineticEnergy(s); }
   double calcEnergy(const State& s) const { return calcKineticEnergy(s) + calcPotentialEnergy(s); }
+
+  // Constraints (engine/constraints) ------------------------------------------
+  /// Number of constraints; 0 means projection is a no-op.
+  int getNumConstraints() const;
+  /// Projects q onto the position constraints, within `tolerance` (weighted
+  /// RMS of the position errors), with the minimum weighted-norm correction;
+  /// also removes the constraint-normal part of `qErrorEstimate` when it is
+  /// non-empty. Quaternions are normalized. Leaves s at stage Time or lower.
+  ProjectionResult projectQ(State& s, double tolerance, Vector* qErrorEstimate = nullptr) const;
+  /// The same for u onto the velocity constraints (holonomic and nonholonomic).
+  ProjectionResult projectU(State& s, double tolerance, Vector* uErrorEstimate = nullptr) const;
 
   /// Throws std::invalid_argument when `s` was not made by this System.
   void requireOwnState(const State& s, const char* caller) const;

@@ -99,11 +99,7 @@ const ArticulatedInertiaCache& MultibodyTree::getArticulatedInertias(const State
   for (int b = getNumBodies() - 1; b >= 1; --b) {
     const Body& body = bodies_[b];
     visitNu(body, [&](auto n) { articulatedKernel<decltype(n)::value>(body.nu, c.position[b], ac[b]); });
-    const ArticulatedInertia shifted = ac[b].Pplus.shiftedToParent(c.position[b].p_PoBo_G);
-    ArticulatedInertia& parent = ac[body.parent].P;
-    parent.A += shifted.A;
-    parent.B += shifted.B;
-    parent.C += shifted.C;
+    ac[b].Pplus.addShiftedTo(ac[body.parent].P, c.position[b].p_PoBo_G);
   }
   ++cache.evaluations;
   s.markCacheEntryValid(articulatedIndex_);

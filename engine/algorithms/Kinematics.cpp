@@ -16,12 +16,37 @@ inline constexpr bool kHasConstantH =
 
 // Inputs: the body's q, its parent's pose. Outputs: X_GB, the shift vectors,
 // H_GB (the mobility velocities about Bo in G) and the spatial inertia in G.
+// X_GM = X_GF X_FM(q), through the kind's fast path when it has one.
+template <class Mob>
+Transform calcX_GM(const Mob& mob, const Transform& X_GF, const double* q) {
+  if constexpr (requires { mob.calcX_GM(X_GF, q); })
+    return mob.calcX_GM(X_GF, q);
+  else
+    return X_GF * mob.calcX_FM(q);
+}
+
+// H_FM re-expressed in G (still at Mo), through the kind's fast path when it has one.
+template <class Mob>
+void calcH_FM_InG(const Mob& mob, const double* q, const Mat33& R_GF,
+                  JointMatrix<Mob::kNu>& H) {
+  if constexpr (requires { mob.calcH_FM_InG(R_GF, H); }) {
+    mob.calcH_FM_InG(R_GF, H);
+  } else {
+    JointMatrix<Mob::kNu> H_FM(6, mob.nu());
+    mob.calcH_FM(q, H_FM);
+    H.template topRows<3>().noalias() = R_GF * H_FM.template topRows<3>();
+    H.template bottomRows<3>().noalias() = R_GF * H_FM.template bottomRows<3>();
+  }
+}
+
+// Inputs: the body's q, its parent's pose. Outputs: X_GB, the shift vectors,
+// H_GB (the mobility velocities about Bo in G) and the spatial inertia in G.
 template <class Mob>
 void positionKernel(const Mob& mob, const Body& body, const double* q,
                     const BodyPositionCache& parent, BodyPositionCache& out) {
   const double* qb = q + body.qStart;
   const Transform X_GF = body.X_PFIsIdentity ? parent.X_GB : parent.X_GB * body.X_PF;
-  const Transform X_GM = X_GF * mob.calcX_FM(qb);
+  const Transform X_GM = calcX_GM(mob, X_GF, qb);
   out.X_GB = body.X_BMIsIdentity ? X_GM : X_GM * body.X_MB;
   out.R_GF = X_GF.R().matrix();
   out.p_MoBo_G = out.X_GB.p() - X_GM.p();
@@ -31,15 +56,14 @@ void positionKernel(const Mob& mob, const Body& body, const double* q,
   constexpr int N = Mob::kNu;
   if constexpr (N != 0) {
     const int nu = mob.nu();
-    JointMatrix<N> H_FM(6, nu);
-    mob.calcH_FM(qb, H_FM);
-    auto H = firstColumns<N>(out.H_GB, nu);
-    H.template topRows<3>().noalias() = out.R_GF * H_FM.template topRows<3>();
-    H.template bottomRows<3>().noalias() = out.R_GF * H_FM.template bottomRows<3>();
-    for (int j = 0; j < nu; ++j) {
-      const Vec3 w_j = H.col(j).template head<3>();
-      H.col(j).template tail<3>() += w_j.cross(out.p_MoBo_G);
-    }
+    JointMatrix<N> H(6, nu);
+    calcH_FM_InG(mob, qb, out.R_GF, H);
+    if (!body.X_BMIsIdentity)
+      for (int j = 0; j < nu; ++j) {
+        const Vec3 w_j = H.col(j).template head<3>();
+        H.col(j).template tail<3>() += w_j.cross(out.p_MoBo_G);
+      }
+    firstColumns<N>(out.H_GB, nu) = H;
   }
 
   const Mat33& R_GB = out.X_GB.R().matrix();
@@ -64,7 +88,8 @@ void velocityKernel(const Mob& mob, const Body& body, const double* q, const dou
   out.V_GB = shiftVelocity(parent.V_GB, pc.p_PoBo_G) + V_rel;
 
   const Vec3 w_FM = V_rel.head<3>();
-  const Vec3 v_FM = V_rel.tail<3>() - w_FM.cross(pc.p_MoBo_G);
+  const Vec3 v_FM =
+      body.X_BMIsIdentity ? Vec3(V_rel.tail<3>()) : Vec3(V_rel.tail<3>() - w_FM.cross(pc.p_MoBo_G));
   out.V_FM_G = spatialVec(w_FM, v_FM);
   Vec3 alphaBias = w_P.cross(w_FM);
   Vec3 linearBias = w_P.cross(w_P.cross(pc.p_PoMo_G) + 2.0 * v_FM);
@@ -73,10 +98,13 @@ void velocityKernel(const Mob& mob, const Body& body, const double* q, const dou
     alphaBias += pc.R_GF * HDotU_F.head<3>();
     linearBias += pc.R_GF * HDotU_F.tail<3>();
   }
-  const Vec3 w_B = angular(out.V_GB);
-  linearBias += alphaBias.cross(pc.p_MoBo_G) + w_B.cross(w_B.cross(pc.p_MoBo_G));
+  if (!body.X_BMIsIdentity) {
+    const Vec3 w_B = angular(out.V_GB);
+    linearBias += alphaBias.cross(pc.p_MoBo_G) + w_B.cross(w_B.cross(pc.p_MoBo_G));
+  }
   out.coriolis_G = spatialVec(alphaBias, linearBias);
 
+  const Vec3 w_B = angular(out.V_GB);
   const SpatialInertia& M = pc.M_Bo_G;
   out.gyroscopic_G =
       spatialVec(w_B.cross(M.I_O * w_B), M.mass * w_B.cross(w_B.cross(M.c)));

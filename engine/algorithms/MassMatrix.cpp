@@ -23,11 +23,7 @@ void MultibodyTree::calcM(const State& s, Matrix& M) const {
   for (int b = 0; b < getNumBodies(); ++b)
     composite[b] = ArticulatedInertia::fromSpatialInertia(c.position[b].M_Bo_G);
   for (int b = getNumBodies() - 1; b >= 1; --b) {
-    const ArticulatedInertia shifted = composite[b].shiftedToParent(c.position[b].p_PoBo_G);
-    ArticulatedInertia& parent = composite[bodies_[b].parent];
-    parent.A += shifted.A;
-    parent.B += shifted.B;
-    parent.C += shifted.C;
+    composite[b].addShiftedTo(composite[bodies_[b].parent], c.position[b].p_PoBo_G);
   }
   using ForceColumns = Eigen::Matrix<double, 6, Eigen::Dynamic, Eigen::ColMajor, 6, 6>;
   for (int b = 1; b < getNumBodies(); ++b) {

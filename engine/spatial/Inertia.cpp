@@ -116,14 +116,6 @@ SpatialMat SpatialInertia::toMatrix() const {
   return M;
 }
 
-ArticulatedInertia ArticulatedInertia::fromSpatialInertia(const SpatialInertia& M) {
-  ArticulatedInertia P;
-  P.A = M.I_O;
-  P.B = M.mass * crossMatrix(M.c);
-  P.C = M.mass * Mat33::Identity();
-  return P;
-}
-
 SpatialMat ArticulatedInertia::toMatrix() const {
   SpatialMat M;
   M << A, B, B.transpose(), C;

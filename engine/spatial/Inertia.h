@@ -95,6 +95,31 @@ struct ArticulatedInertia {
   /// phi(p) P phi(p)^T: the same articulated inertia taken about a point moved
   /// by -p, i.e. from child origin Bo to parent origin Po with p = p_PoBo.
   ArticulatedInertia shiftedToParent(const Vec3& p_PoBo) const;
+  /// parent += phi(p) P phi(p)^T, without temporaries (the inward passes).
+  void addShiftedTo(ArticulatedInertia& parent, const Vec3& p_PoBo) const;
 };
+
+inline ArticulatedInertia ArticulatedInertia::fromSpatialInertia(const SpatialInertia& M) {
+  ArticulatedInertia P;
+  P.A = M.I_O;
+  const Vec3 mc = M.mass * M.c;
+  P.B << 0, -mc.z(), mc.y(), mc.z(), 0, -mc.x(), -mc.y(), mc.x(), 0;
+  P.C = Mat33::Identity() * M.mass;
+  return P;
+}
+
+inline void ArticulatedInertia::addShiftedTo(ArticulatedInertia& parent, const Vec3& p) const {
+  // See shiftedToParent: px M is a column-wise cross product.
+  Mat33 pxC, pxBt;
+  for (int j = 0; j < 3; ++j) {
+    pxC.col(j) = p.cross(C.col(j));
+    pxBt.col(j) = p.cross(B.row(j).transpose());
+  }
+  for (int j = 0; j < 3; ++j)
+    parent.A.row(j) += p.cross(pxC.row(j).transpose()).transpose();  // - px C px
+  parent.A += A + pxBt + pxBt.transpose();
+  parent.B += B + pxC;
+  parent.C += C;
+}
 
 }  // namespace sinew

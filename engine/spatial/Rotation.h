@@ -3,6 +3,7 @@
 // (guide 5.4.3). Built from angle sequences, axis-angle or quaternions, and
 // converted back. Construction always yields an orthonormal matrix.
 #include <array>
+#include <cmath>
 
 #include "engine/spatial/Spatial.h"
 
@@ -58,6 +59,16 @@ class Rotation {
   Vec3 z() const { return m_.col(2); }
   Rotation transpose() const { return Rotation(m_.transpose(), Trusted{}); }
   Rotation inverse() const { return transpose(); }
+
+  /// R_AC = R_AB * R(Z, angle) in 12 multiplications (Pin and Screw mobilizers).
+  Rotation postRotateAboutZ(double angle) const {
+    const double c = std::cos(angle), s = std::sin(angle);
+    Mat33 m;
+    m.col(0) = c * m_.col(0) + s * m_.col(1);
+    m.col(1) = c * m_.col(1) - s * m_.col(0);
+    m.col(2) = m_.col(2);
+    return Rotation(m, Trusted{});
+  }
 
   friend Rotation operator*(const Rotation& R_AB, const Rotation& R_BC) {
     return Rotation(R_AB.m_ * R_BC.m_, Trusted{});

@@ -145,26 +145,26 @@ void checkKind(const std::string& kind) {
 
 }  // namespace
 
-TEST_CASE("oracle: rodChain(10)") { checkModel(rodChain(10), false); }
-TEST_CASE("oracle: humanoid") { checkModel(humanoid(), true); }
-TEST_CASE("oracle: freeBlock") { checkModel(freeBlock(), true); }
+TEST_CASE("rodChain(10)") { checkModel(rodChain(10), false); }
+TEST_CASE("humanoid") { checkModel(humanoid(), true); }
+TEST_CASE("freeBlock") { checkModel(freeBlock(), true); }
 
-TEST_CASE("oracle: kind Weld") { checkKind("Weld"); }
-TEST_CASE("oracle: kind Pin") { checkKind("Pin"); }
-TEST_CASE("oracle: kind Slider") { checkKind("Slider"); }
-TEST_CASE("oracle: kind Screw") { checkKind("Screw"); }
-TEST_CASE("oracle: kind Universal") { checkKind("Universal"); }
-TEST_CASE("oracle: kind Planar") { checkKind("Planar"); }
-TEST_CASE("oracle: kind Translation") { checkKind("Translation"); }
-TEST_CASE("oracle: kind Gimbal") { checkKind("Gimbal"); }
-TEST_CASE("oracle: kind Ball") { checkKind("Ball"); }
-TEST_CASE("oracle: kind BallEuler") { checkKind("BallEuler"); }
-TEST_CASE("oracle: kind Free") { checkKind("Free"); }
-TEST_CASE("oracle: kind FreeEuler") { checkKind("FreeEuler"); }
-TEST_CASE("oracle: kind Ellipsoid") { checkKind("Ellipsoid"); }
-TEST_CASE("oracle: kind FunctionBased") { checkKind("FunctionBased"); }
+TEST_CASE("kind Weld") { checkKind("Weld"); }
+TEST_CASE("kind Pin") { checkKind("Pin"); }
+TEST_CASE("kind Slider") { checkKind("Slider"); }
+TEST_CASE("kind Screw") { checkKind("Screw"); }
+TEST_CASE("kind Universal") { checkKind("Universal"); }
+TEST_CASE("kind Planar") { checkKind("Planar"); }
+TEST_CASE("kind Translation") { checkKind("Translation"); }
+TEST_CASE("kind Gimbal") { checkKind("Gimbal"); }
+TEST_CASE("kind Ball") { checkKind("Ball"); }
+TEST_CASE("kind BallEuler") { checkKind("BallEuler"); }
+TEST_CASE("kind Free") { checkKind("Free"); }
+TEST_CASE("kind FreeEuler") { checkKind("FreeEuler"); }
+TEST_CASE("kind Ellipsoid") { checkKind("Ellipsoid"); }
+TEST_CASE("kind FunctionBased") { checkKind("FunctionBased"); }
 
-TEST_CASE("oracle: random trees mixing every kind") {
+TEST_CASE("random trees mixing every kind") {
   for (const bool euler : {false, true}) {
     OracleErrors all;
     for (unsigned seed = 11; seed <= 15; ++seed) {
@@ -261,7 +261,7 @@ ModelSpec multiArgumentModel(std::vector<FunctionBasedAxesSpec>& axes) {
 
 }  // namespace
 
-TEST_CASE("oracle: FunctionBased with multi-argument nonlinear translations") {
+TEST_CASE("FunctionBased with multi-argument nonlinear translations") {
   std::vector<FunctionBasedAxesSpec> axes;
   const ModelSpec spec = multiArgumentModel(axes);
   checkErrors(spec.name, compareWithSimbody(spec, axes, false, 5));
@@ -274,7 +274,7 @@ TEST_CASE("oracle: FunctionBased with multi-argument nonlinear translations") {
 // random trees above). With rotation 1 a function of q0 and q1 the two engines must
 // agree on M, and on udot they disagree; finite differences of the body velocity
 // along the motion tell which acceleration is consistent with the kinematics.
-TEST_CASE("oracle: FunctionBased whose first rotation takes two coordinates") {
+TEST_CASE("FunctionBased whose first rotation takes two coordinates") {
   FunctionBasedAxesSpec fb;
   fb.body = 1;
   fb.numCoordinates = 2;

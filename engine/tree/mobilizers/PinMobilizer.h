@@ -20,6 +20,14 @@ struct PinMobilizer : QDotEqualsU<1> {
     H_FM << 0, 0, 1, 0, 0, 0;
   }
   SpatialVec calcHDotU_FM(const double*, const double*) const { return SpatialVec::Zero(); }
+
+  // Fast paths used by the position pass (same results as the general ones).
+  Transform calcX_GM(const Transform& X_GF, const double* q) const {
+    return Transform(X_GF.R().postRotateAboutZ(q[0]), X_GF.p());
+  }
+  void calcH_FM_InG(const Mat33& R_GF, JointMatrix<1>& H) const {
+    H << R_GF.col(2), Vec3::Zero();
+  }
 };
 
 }  // namespace sinew

@@ -172,8 +172,8 @@ void checkKinematics(const K& mob, std::mt19937& rng, const CheckOptions& option
   if constexpr (K::kNu != Eigen::Dynamic) CHECK(nu == K::kNu);
   CHECK(nu <= nq);
   CHECK(nu <= kMaxMobilities);
-  const double h = 1e-4;     // time step of the central differences (error ~ h^2)
-  const double tol = 2e-7;   // relative to 1 + |expected|
+  const double h = 3e-5;     // time step of the central differences (error ~ h^2)
+  const double tol = 1e-7;   // relative to 1 + |expected|; all pass at 1e-8
 
   for (int trial = 0; trial < options.trials; ++trial) {
     Vector q = randomVector(rng, nq, options.qRange);
@@ -542,7 +542,7 @@ TEST_CASE("Mobilizers: FunctionBased reproduces Gimbal and follows its functions
   }
   SUBCASE("copies share the functions and agree") {
     const FunctionBasedMobilizer original = coupled();
-    const FunctionBasedMobilizer copy = original;  // NOLINT(performance-unnecessary-copy-initialization)
+    const FunctionBasedMobilizer copy = original;
     const Mobilizer inVariant = copy;
     const Vector q = (Vector(3) << 0.3, -0.2, 0.9).finished();
     const Vector u = (Vector(3) << 0.5, 0.1, -0.7).finished();

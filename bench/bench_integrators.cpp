@@ -79,7 +79,7 @@ void integrateSimbody(benchmark::State& state, double accuracy) {
   PeerIntegrationResult r;
   for (auto _ : state) {
     r = peer.runRungeKuttaMerson(accuracy, kFinalTime);
-    benchmark::DoNotOptimize(r.energyFinal);
+    benchmark::DoNotOptimize(&r);  // (a double through DoNotOptimize's "+r" comes back garbled)
   }
   setCounters(state, r.stepsTaken, r.stepsAttempted, r.errorTestFailures, r.realizations,
               r.energyInitial, r.energyFinal);

@@ -1,26 +1,28 @@
 // Articulated-body forward dynamics in O(n) (Featherstone 2008, Table 7.1, in
 // the ground-frame form of Jain 2011, Algorithm 7.1) and M^-1 v with the same
-// articulated inertias.
+// articulated inertias. The inward passes pull from the children (each body
+// adds its children's phi P+ phi^T and phi z+), so every body is finished in
+// one visit and forward dynamics can compute P and z in the same loop.
+#include "engine/spatial/SmallKernels.h"
 #include "engine/tree/MultibodyTree.h"
 
 namespace sinew {
 namespace {
 
-template <int N>
-void articulatedKernelMobile(int nu, const BodyPositionCache& pc, BodyArticulatedCache& ac);
-template <int N>
-void biasForceKernelMobile(int nu, const BodyPositionCache& pc, const BodyArticulatedCache& ac,
-                           const double* tau, BodyAccelerationCache& acc, double* nuOut);
-
 // Inputs: P (complete: body inertia plus children), H. Outputs: D^-1, G = P H
 // D^-1 and P+ = P - G H^T P, which is what the parent sees through the joint.
 template <int N>
+void articulatedKernelMobile(int nu, const BodyPositionCache& pc, BodyArticulatedCache& ac);
+void articulatedKernelOne(const BodyPositionCache& pc, BodyArticulatedCache& ac);
+
+template <int N>
 void articulatedKernel(int nu, const BodyPositionCache& pc, BodyArticulatedCache& ac) {
-  if constexpr (N == 0) {
+  if constexpr (N == 0)
     ac.Pplus = ac.P;
-  } else {
+  else if constexpr (N == 1)
+    articulatedKernelOne(pc, ac);
+  else
     articulatedKernelMobile<N>(nu, pc, ac);
-  }
 }
 
 template <int N>
@@ -43,27 +45,77 @@ void articulatedKernelMobile(int nu, const BodyPositionCache& pc, BodyArticulate
       P.C - G.template bottomRows<3>() * PH.template bottomRows<3>().transpose();
 }
 
+// The same for one mobility (Pin, Slider, Screw): y = P h, D = h^T y, G = y / D,
+// and P+ = P - y y^T / D, a symmetric rank-1 downdate (Featherstone 2008, Table 7.1).
+void articulatedKernelOne(const BodyPositionCache& pc, BodyArticulatedCache& ac) {
+  const ArticulatedInertia& P = ac.P;
+  const Vec3 ha = pc.H_GB.col(0).head<3>(), hl = pc.H_GB.col(0).tail<3>();
+  Vec3 ya = mulSymmetric(P.A, ha), yl = mulTransposed(P.B, ha);
+  if (!hl.isZero(0.0)) {  // a Pin about Bo has no linear part
+    ya += mul(P.B, hl);
+    yl += mulSymmetric(P.C, hl);
+  }
+  const double DInv = 1.0 / (ha.dot(ya) + hl.dot(yl));
+  const Vec3 ga = DInv * ya, gl = DInv * yl;
+  ac.DInv(0, 0) = DInv;
+  ac.G.col(0).head<3>() = ga;
+  ac.G.col(0).tail<3>() = gl;
+  symmetricDowndate(P.A, ga, ya, ac.Pplus.A);
+  ac.Pplus.B.noalias() = P.B - ga * yl.transpose();
+  symmetricDowndate(P.C, gl, yl, ac.Pplus.C);
+}
+
+// Inputs: the body's spatial inertia about Bo, its children's P+.
+// Output: P = M_Bo + sum over children of phi P+ phi^T (Featherstone 2008, Table 7.1).
+void gatherArticulatedInertia(const Body& body, const std::vector<BodyPositionCache>& pc,
+                              std::vector<BodyArticulatedCache>& ac, int b) {
+  ArticulatedInertia& P = ac[b].P;
+  const SpatialInertia& M = pc[b].M_Bo_G;
+  P.A = M.I_O;
+  const Vec3 mc = M.mass * M.c;
+  P.B << 0, -mc.z(), mc.y(), mc.z(), 0, -mc.x(), -mc.y(), mc.x(), 0;
+  P.C = Mat33::Identity() * M.mass;
+  for (BodyIndex child : body.children) ac[child].Pplus.addShiftedTo(P, pc[child].p_PoBo_G);
+}
+
+// Inputs: the body's Coriolis acceleration a, gyroscopic force b, applied force F,
+// P, and the children's z+. Output: z = P a + b - F + sum over children of phi z+.
+void gatherBiasForce(const Body& body, const std::vector<BodyPositionCache>& pc,
+                     const BodyVelocityCache& vc, const ArticulatedInertia& P,
+                     const SpatialVec& F, std::vector<BodyAccelerationCache>& acc, int b) {
+  const Vec3 aw = vc.coriolis_G.head<3>(), av = vc.coriolis_G.tail<3>();
+  Vec3 zw = vc.gyroscopic_G.head<3>() - F.head<3>();
+  Vec3 zv = vc.gyroscopic_G.tail<3>() - F.tail<3>();
+  zw += mulSymmetric(P.A, aw) + mul(P.B, av);
+  zv += mulTransposed(P.B, aw) + mulSymmetric(P.C, av);
+  for (BodyIndex child : body.children) {
+    const SpatialVec& zc = acc[child].zPlus;
+    zw += zc.head<3>() + pc[child].p_PoBo_G.cross(zc.tail<3>());
+    zv += zc.tail<3>();
+  }
+  acc[b].z.head<3>() = zw;
+  acc[b].z.tail<3>() = zv;
+}
+
 // Inward step of the bias-force pass: eps = tau - H^T z, nu = D^-1 eps,
-// z+ = z + G eps. Writes nu into `nuOut` (the body's slots).
+// z+ = z + G eps (Featherstone 2008, Table 7.1). Writes nu into `nuOut`.
 template <int N>
 void biasForceKernel(int nu, const BodyPositionCache& pc, const BodyArticulatedCache& ac,
                      const double* tau, BodyAccelerationCache& acc, double* nuOut) {
   if constexpr (N == 0) {
     acc.zPlus = acc.z;
+  } else if constexpr (N == 1) {
+    const double eps = tau[0] - pc.H_GB.col(0).dot(acc.z);
+    nuOut[0] = ac.DInv(0, 0) * eps;
+    acc.zPlus = acc.z + eps * ac.G.col(0);
   } else {
-    biasForceKernelMobile<N>(nu, pc, ac, tau, acc, nuOut);
+    const auto H = firstColumns<N>(pc.H_GB, nu);
+    const Eigen::Map<const JointVector<N>> tauB(tau, nu);
+    const JointVector<N> eps = tauB - H.transpose() * acc.z;
+    Eigen::Map<JointVector<N>>(nuOut, nu).noalias() = leadingBlock<N>(ac.DInv, nu) * eps;
+    acc.zPlus = acc.z;
+    acc.zPlus.noalias() += firstColumns<N>(ac.G, nu) * eps;
   }
-}
-
-template <int N>
-void biasForceKernelMobile(int nu, const BodyPositionCache& pc, const BodyArticulatedCache& ac,
-                           const double* tau, BodyAccelerationCache& acc, double* nuOut) {
-  const auto H = firstColumns<N>(pc.H_GB, nu);
-  const Eigen::Map<const JointVector<N>> tauB(tau, nu);
-  const JointVector<N> eps = tauB - H.transpose() * acc.z;
-  Eigen::Map<JointVector<N>>(nuOut, nu).noalias() = leadingBlock<N>(ac.DInv, nu) * eps;
-  acc.zPlus = acc.z;
-  acc.zPlus.noalias() += firstColumns<N>(ac.G, nu) * eps;
 }
 
 // Outward step: udot = nu - G^T A+, A = A+ + H udot + a, with A+ = phi^T A_P.
@@ -71,11 +123,22 @@ template <int N>
 void accelerationKernel(int nu, const BodyPositionCache& pc, const BodyArticulatedCache& ac,
                         const SpatialVec& A_parent, const SpatialVec& coriolis,
                         double* udotB, SpatialVec& A) {
-  const SpatialVec Aplus = shiftVelocity(A_parent, pc.p_PoBo_G);
-  Eigen::Map<JointVector<N>> udot(udotB, nu);
-  udot.noalias() -= firstColumns<N>(ac.G, nu).transpose() * Aplus;
-  A = Aplus + coriolis;
-  A.noalias() += firstColumns<N>(pc.H_GB, nu) * udot;
+  const Vec3 Aw = A_parent.head<3>();
+  const Vec3 Av = A_parent.tail<3>() + Aw.cross(pc.p_PoBo_G);
+  if constexpr (N == 1) {
+    const auto g = ac.G.col(0);
+    udotB[0] -= g.head<3>().dot(Aw) + g.tail<3>().dot(Av);
+    const auto h = pc.H_GB.col(0);
+    A.head<3>() = Aw + coriolis.head<3>() + udotB[0] * h.head<3>();
+    A.tail<3>() = Av + coriolis.tail<3>() + udotB[0] * h.tail<3>();
+  } else {
+    SpatialVec Aplus;
+    Aplus << Aw, Av;
+    Eigen::Map<JointVector<N>> udot(udotB, nu);
+    if constexpr (N != 0) udot.noalias() -= firstColumns<N>(ac.G, nu).transpose() * Aplus;
+    A = Aplus + coriolis;
+    if constexpr (N != 0) A.noalias() += firstColumns<N>(pc.H_GB, nu) * udot;
+  }
 }
 
 template <class F>
@@ -94,35 +157,40 @@ const ArticulatedInertiaCache& MultibodyTree::getArticulatedInertias(const State
   if (s.isCacheEntryValid(articulatedIndex_)) return cache;
   const TreeCache& c = getCache(s);
   auto& ac = cache.bodies;
-  for (int b = 0; b < getNumBodies(); ++b)
-    ac[b].P = ArticulatedInertia::fromSpatialInertia(c.position[b].M_Bo_G);
   for (int b = getNumBodies() - 1; b >= 1; --b) {
     const Body& body = bodies_[b];
+    gatherArticulatedInertia(body, c.position, ac, b);
     visitNu(body, [&](auto n) { articulatedKernel<decltype(n)::value>(body.nu, c.position[b], ac[b]); });
-    ac[b].Pplus.addShiftedTo(ac[body.parent].P, c.position[b].p_PoBo_G);
   }
-  ++cache.evaluations;
+  ++cache.evaluations;  // Ground's entry is not used and is not computed.
   s.markCacheEntryValid(articulatedIndex_);
   return cache;
 }
 
+// Forward dynamics. When the articulated inertias are not yet valid for this q,
+// they are computed in the bias-force loop (and the lazy entry marked valid).
 void MultibodyTree::realizeAcceleration(const State& s, const Vector& mobilityForces,
                                         const std::vector<SpatialVec>& bodyForces_G,
                                         Vector& udot) const {
-  const auto& ac = getArticulatedInertias(s).bodies;
+  s.requireStage(Stage::Position, "MultibodyTree::realizeAcceleration");
+  ArticulatedInertiaCache& cache = s.updCacheEntry(articulatedIndex_);
+  const bool computeInertias = !s.isCacheEntryValid(articulatedIndex_);
+  auto& ac = cache.bodies;
   TreeCache& c = updCache(s);
-  for (auto& acc : c.acceleration) acc.z.setZero();
   for (int b = getNumBodies() - 1; b >= 1; --b) {
     const Body& body = bodies_[b];
-    BodyAccelerationCache& acc = c.acceleration[b];
-    acc.z += ac[b].P * c.velocity[b].coriolis_G;
-    acc.z += c.velocity[b].gyroscopic_G - bodyForces_G[b];
+    if (computeInertias) gatherArticulatedInertia(body, c.position, ac, b);
+    gatherBiasForce(body, c.position, c.velocity[b], ac[b].P, bodyForces_G[b], c.acceleration, b);
     visitNu(body, [&](auto n) {
-      biasForceKernel<decltype(n)::value>(body.nu, c.position[b], ac[b],
-                                          mobilityForces.data() + body.uStart, acc,
-                                          udot.data() + body.uStart);
+      constexpr int N = decltype(n)::value;
+      if (computeInertias) articulatedKernel<N>(body.nu, c.position[b], ac[b]);
+      biasForceKernel<N>(body.nu, c.position[b], ac[b], mobilityForces.data() + body.uStart,
+                         c.acceleration[b], udot.data() + body.uStart);
     });
-    c.acceleration[body.parent].z += shiftForce(acc.zPlus, c.position[b].p_PoBo_G);
+  }
+  if (computeInertias) {
+    ++cache.evaluations;
+    s.markCacheEntryValid(articulatedIndex_);
   }
   c.acceleration[0].A_GB.setZero();
   for (int b = 1; b < getNumBodies(); ++b) {

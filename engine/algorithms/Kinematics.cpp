@@ -1,7 +1,9 @@
 // Position and velocity kinematics of the tree (base-to-tip passes), and the
 // kinematic queries that read them.
+#include <algorithm>
 #include <stdexcept>
 
+#include "engine/spatial/SmallKernels.h"
 #include "engine/tree/MultibodyTree.h"
 
 namespace sinew {
@@ -42,16 +44,19 @@ void calcH_FM_InG(const Mob& mob, const double* q, const Mat33& R_GF,
 // Inputs: the body's q, its parent's pose. Outputs: X_GB, the shift vectors,
 // H_GB (the mobility velocities about Bo in G) and the spatial inertia in G.
 template <class Mob>
-void positionKernel(const Mob& mob, const Body& body, const double* q,
+void positionKernel(const Mob& mob, const Body& body, bool X_PFIsTranslation, const double* q,
                     const BodyPositionCache& parent, BodyPositionCache& out) {
   const double* qb = q + body.qStart;
-  const Transform X_GF = body.X_PFIsIdentity ? parent.X_GB : parent.X_GB * body.X_PF;
+  const Transform& X_GP = parent.X_GB;
+  const Transform X_GF = body.X_PFIsIdentity ? X_GP
+                         : X_PFIsTranslation ? Transform(X_GP.R(), X_GP * body.X_PF.p())
+                                             : X_GP * body.X_PF;
   const Transform X_GM = calcX_GM(mob, X_GF, qb);
   out.X_GB = body.X_BMIsIdentity ? X_GM : X_GM * body.X_MB;
   out.R_GF = X_GF.R().matrix();
   out.p_MoBo_G = out.X_GB.p() - X_GM.p();
-  out.p_PoMo_G = X_GM.p() - parent.X_GB.p();
-  out.p_PoBo_G = out.X_GB.p() - parent.X_GB.p();
+  out.p_PoMo_G = X_GM.p() - X_GP.p();
+  out.p_PoBo_G = out.X_GB.p() - X_GP.p();
 
   constexpr int N = Mob::kNu;
   if constexpr (N != 0) {
@@ -68,8 +73,8 @@ void positionKernel(const Mob& mob, const Body& body, const double* q,
 
   const Mat33& R_GB = out.X_GB.R().matrix();
   out.M_Bo_G.mass = body.massProperties.mass;
-  out.M_Bo_G.c.noalias() = R_GB * body.massProperties.p_BBc;
-  out.M_Bo_G.I_O.noalias() = R_GB * body.I_Bo_B.matrix() * R_GB.transpose();
+  out.M_Bo_G.c = mul(R_GB, body.massProperties.p_BBc);
+  rotateSymmetric(R_GB, body.I_Bo_B.matrix(), out.M_Bo_G.I_O);
 }
 
 // Inputs: q, u, this body's position cache, the parent's velocity.
@@ -82,15 +87,24 @@ void velocityKernel(const Mob& mob, const Body& body, const double* q, const dou
                     BodyVelocityCache& out) {
   constexpr int N = Mob::kNu;
   const int nu = mob.nu();
-  const Eigen::Map<const JointVector<N>> ub(u + body.uStart, nu);
-  const SpatialVec V_rel = firstColumns<N>(pc.H_GB, nu) * ub;
-  const Vec3 w_P = angular(parent.V_GB);
-  out.V_GB = shiftVelocity(parent.V_GB, pc.p_PoBo_G) + V_rel;
+  Vec3 w_FM, v_rel;  // H u, at Bo
+  if constexpr (N == 1) {
+    w_FM = u[body.uStart] * pc.H_GB.col(0).head<3>();
+    v_rel = u[body.uStart] * pc.H_GB.col(0).tail<3>();
+  } else {
+    const Eigen::Map<const JointVector<N>> ub(u + body.uStart, nu);
+    const SpatialVec V_rel = firstColumns<N>(pc.H_GB, nu) * ub;
+    w_FM = V_rel.head<3>();
+    v_rel = V_rel.tail<3>();
+  }
+  const Vec3 w_P = parent.V_GB.head<3>();
+  const Vec3 w_B = w_P + w_FM;
+  out.V_GB.head<3>() = w_B;
+  out.V_GB.tail<3>() = parent.V_GB.tail<3>() + w_P.cross(pc.p_PoBo_G) + v_rel;
 
-  const Vec3 w_FM = V_rel.head<3>();
-  const Vec3 v_FM =
-      body.X_BMIsIdentity ? Vec3(V_rel.tail<3>()) : Vec3(V_rel.tail<3>() - w_FM.cross(pc.p_MoBo_G));
-  out.V_FM_G = spatialVec(w_FM, v_FM);
+  const Vec3 v_FM = body.X_BMIsIdentity ? v_rel : Vec3(v_rel - w_FM.cross(pc.p_MoBo_G));
+  out.V_FM_G.head<3>() = w_FM;
+  out.V_FM_G.tail<3>() = v_FM;
   Vec3 alphaBias = w_P.cross(w_FM);
   Vec3 linearBias = w_P.cross(w_P.cross(pc.p_PoMo_G) + 2.0 * v_FM);
   if constexpr (!kHasConstantH<Mob>) {
@@ -98,16 +112,14 @@ void velocityKernel(const Mob& mob, const Body& body, const double* q, const dou
     alphaBias += pc.R_GF * HDotU_F.head<3>();
     linearBias += pc.R_GF * HDotU_F.tail<3>();
   }
-  if (!body.X_BMIsIdentity) {
-    const Vec3 w_B = angular(out.V_GB);
+  if (!body.X_BMIsIdentity)
     linearBias += alphaBias.cross(pc.p_MoBo_G) + w_B.cross(w_B.cross(pc.p_MoBo_G));
-  }
-  out.coriolis_G = spatialVec(alphaBias, linearBias);
+  out.coriolis_G.head<3>() = alphaBias;
+  out.coriolis_G.tail<3>() = linearBias;
 
-  const Vec3 w_B = angular(out.V_GB);
   const SpatialInertia& M = pc.M_Bo_G;
-  out.gyroscopic_G =
-      spatialVec(w_B.cross(M.I_O * w_B), M.mass * w_B.cross(w_B.cross(M.c)));
+  out.gyroscopic_G.head<3>() = w_B.cross(mulSymmetric(M.I_O, w_B));
+  out.gyroscopic_G.tail<3>() = M.mass * w_B.cross(w_B.cross(M.c));
 }
 
 }  // namespace
@@ -120,7 +132,8 @@ void MultibodyTree::realizePosition(const State& s) const {
   for (int b = 1; b < getNumBodies(); ++b) {
     const Body& body = bodies_[b];
     std::visit([&](const auto& mob) {
-      positionKernel(mob, body, q, c.position[body.parent], c.position[b]);
+      positionKernel(mob, body, X_PFIsTranslation_[b], q, c.position[body.parent],
+                     c.position[b]);
     }, body.mobilizer);
   }
 }
@@ -139,6 +152,10 @@ void MultibodyTree::realizeVelocity(const State& s) const {
 }
 
 void MultibodyTree::calcQDot(const State& s, const Vector& u, Vector& qdot) const {
+  if (qDotIsU_) {
+    if (qdot.data() != u.data()) std::copy(u.data(), u.data() + nu_, qdot.data());
+    return;
+  }
   const double* q = s.getQ().data();
   for (const Body& b : bodies_)
     std::visit([&](const auto& m) {

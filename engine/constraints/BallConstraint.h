@@ -6,7 +6,8 @@
 //   verr = v_b - v_a
 //   aerr = a_b - a_a
 // (station kinematics in ConstraintKinematics.h). G^T lambda is the force
-// lambda at b on B and -lambda at a on A; the constraint applies the opposite.
+// lambda at b on B and -lambda at a on A; the constraint applies the opposite:
+// +lambda on A at a, -lambda on B at b.
 #include "engine/constraints/Constraint.h"
 
 namespace sinew {

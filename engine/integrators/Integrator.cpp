@@ -205,9 +205,40 @@ const State& Integrator::step(double finalTime) {
 
 // One step -------------------------------------------------------------------------
 
-// AbstractIntegratorRep::takeOneStep and attemptDAEStep: attempts from the frozen start
-// (t0, y0, f0) until one is accepted, then the end-of-step derivative.
+// AbstractIntegratorRep::takeOneStep: attempts from the frozen start (t0, y0, f0)
+// until one is accepted, then the end-of-step derivative. The integrator is restored
+// to the step's start if anything throws.
 void Integrator::takeOneStep(double tMax) {
+  beginStep(tMax);
+  double t1 = t0_;
+  bool changed = false;
+  int consecutiveFailures = 0;
+  try {
+    for (;;) {
+      bool limited = false;
+      t1 = chooseStepEnd(tMax, limited);
+      if (tryStep(t1, limited, changed)) break;
+      if (++consecutiveFailures >= maxConsecutiveFailures_) {
+        std::ostringstream out;
+        out << getMethodName() << ": too many failed steps: " << consecutiveFailures
+            << " consecutive attempts from t = " << formatNumber(t0_)
+            << " were rejected (accuracy " << formatNumber(accuracy_) << ", next step size "
+            << formatNumber(h_) << ")" << causeSuffix()
+            << "; loosen the accuracy, set a smaller initial step, or raise "
+               "setMaximumConsecutiveFailures()";
+        fail(IntegrationError::Kind::TooManyFailures, t0_, out.str());
+      }
+    }
+  } catch (...) {
+    restoreStepStart();
+    throw;
+  }
+  finishStep(t1, changed);
+}
+
+// Freezes the step's start and the u and z scaling (IntegratorRep::saveStateAsPrevious,
+// calcRelativeScaling).
+void Integrator::beginStep(double tMax) {
   if (maxSteps_ > 0 && stats_.stepsTaken >= maxSteps_) {
     std::ostringstream out;
     out << getMethodName() << ": reached the maximum number of steps (" << maxSteps_
@@ -218,7 +249,7 @@ void Integrator::takeOneStep(double tMax) {
   t0_ = advanced_.getTime();
   y0_ = yAdv_;
   f0_ = fAdv_;
-  for (int i = 0; i < nu_; ++i) {  // IntegratorRep::calcRelativeScaling
+  for (int i = 0; i < nu_; ++i) {
     const double v = std::abs(y0_[nq_ + i]);
     uScale_[i] = v * uWeights_[i] > 1 ? 1 / v : uWeights_[i];
   }
@@ -227,98 +258,81 @@ void Integrator::takeOneStep(double tMax) {
     zScale_[i] = v * zWeights_[i] > 1 ? 1 / v : zWeights_[i];
   }
   nonFinite_ = NonFiniteValue{};
+}
 
+// The end of the next attempt (Integrator.h, "Stepping"); throws on underflow.
+double Integrator::chooseStepEnd(double tMax, bool& limited) const {
   const double t0 = t0_;
-  double t1 = t0;
-  bool changed = false;
-  int consecutiveFailures = 0;
-  try {
-    for (;;) {
-      bool limited = false;
-      if (tMax < t0 + 0.95 * h_) {
-        limited = true;
-        t1 = tMax;
-      } else if (tMax > t0 + 1.001 * h_) {
-        t1 = t0 + h_;
-      } else {
-        t1 = tMax;
-      }
-      if (!(t1 > t0))
-        fail(IntegrationError::Kind::StepSizeUnderflow, t0,
-             std::string("Unable to advance time past t = ") + formatNumber(t0) +
-                 ": the step size " + formatNumber(h_) + " is below the resolution of t" +
-                 causeSuffix() + "; try a tighter accuracy, or check the model for " +
-                 "discontinuities and non-finite forces");
+  double t1 = tMax;
+  limited = tMax < t0 + 0.95 * h_;
+  if (!limited && tMax > t0 + 1.001 * h_) t1 = t0 + h_;
+  if (!(t1 > t0))
+    fail(IntegrationError::Kind::StepSizeUnderflow, t0,
+         "Unable to advance time past t = " + formatNumber(t0) + ": the step size " +
+             formatNumber(h_) + " is below the resolution of t" + causeSuffix() +
+             "; try a tighter accuracy, or check the model for discontinuities and "
+             "non-finite forces");
+  return t1;
+}
 
-      ++stats_.stepsAttempted;
-      fsalValid_ = false;
-      attemptStep(t0, t1);
-      readY(advanced_, yAdv_);
-      const bool finite = yAdv_.allFinite();
-      if (!finite && !nonFinite_.found) recordNonFinite(yAdv_, false, t1);
+// One attempt to t1 (AbstractIntegratorRep::attemptDAEStep): the method's candidate,
+// its error norm, projection, and the accept/reject decision (which sets the next h).
+bool Integrator::tryStep(double t1, bool limited, bool& changed) {
+  ++stats_.stepsAttempted;
+  fsalValid_ = false;
+  changed = false;
+  attemptStep(t0_, t1);
+  readY(advanced_, yAdv_);
+  const bool finite = yAdv_.allFinite();
+  if (!finite && !nonFinite_.found) recordNonFinite(yAdv_, false, t1);
 
-      bool converged = true;
-      changed = false;
-      double err = 0;
-      if (hasErrorControl()) {
-        splitErrorEstimate();
-        err = finite ? calcErrorNorm() : std::numeric_limits<double>::quiet_NaN();
-        if (std::isfinite(err) && err <= std::pow(2.0, getErrorOrder()) * accuracy_) {
-          converged = project(advanced_, true, changed);
-          if (converged && changed) {
-            joinErrorEstimate();
-            readY(advanced_, yAdv_);
-            err = calcErrorNorm();
-          }
-        }
-      } else {
-        if (!finite)
-          fail(IntegrationError::Kind::NonFinite, t0,
-               describeNonFinite(nonFinite_) + " after a step of " + formatNumber(t1 - t0) +
-                   " from t = " + formatNumber(t0) +
-                   "; reduce the step size or check the model's forces");
-        converged = project(advanced_, false, changed);
-        if (!converged) {
-          ++stats_.projectionFailures;
-          fail(IntegrationError::Kind::ProjectionFailure, t0,
-               "the constraints could not be satisfied within the tolerance " +
-                   formatNumber(getConstraintTolerance()) + " at t = " + formatNumber(t1) +
-                   "; reduce the step size or loosen the constraint tolerance");
-        }
-        if (changed) readY(advanced_, yAdv_);
-        break;
-      }
-      if (!converged) {
-        ++stats_.projectionFailures;
-        err = std::numeric_limits<double>::infinity();
-      }
-      if (adjustStepSize(err, limited)) break;
-      if (converged) ++stats_.errorTestFailures;
-      if (++consecutiveFailures >= maxConsecutiveFailures_) {
-        std::ostringstream out;
-        out << getMethodName() << ": too many failed steps: " << consecutiveFailures
-            << " consecutive attempts from t = " << formatNumber(t0)
-            << " were rejected (last error norm " << formatNumber(err) << ", accuracy "
-            << formatNumber(accuracy_) << ", next step size " << formatNumber(h_) << ")"
-            << causeSuffix()
-            << "; loosen the accuracy, set a smaller initial step, or raise "
-               "setMaximumConsecutiveFailures()";
-        fail(IntegrationError::Kind::TooManyFailures, t0, out.str());
-      }
+  if (!hasErrorControl()) {
+    if (!finite)
+      fail(IntegrationError::Kind::NonFinite, t0_,
+           describeNonFinite(nonFinite_) + " after a step of " + formatNumber(t1 - t0_) +
+               " from t = " + formatNumber(t0_) +
+               "; reduce the step size or check the model's forces");
+    if (!project(advanced_, false, changed)) {
+      ++stats_.projectionFailures;
+      fail(IntegrationError::Kind::ProjectionFailure, t0_,
+           "the constraints could not be satisfied within the tolerance " +
+               formatNumber(getConstraintTolerance()) + " at t = " + formatNumber(t1) +
+               "; reduce the step size or loosen the constraint tolerance");
     }
-  } catch (...) {
-    restoreStepStart();
-    throw;
+    if (changed) readY(advanced_, yAdv_);
+    return true;
   }
 
-  lastStepTaken_ = t1 - t0;
+  splitErrorEstimate();
+  double err = finite ? calcErrorNorm() : std::numeric_limits<double>::quiet_NaN();
+  bool converged = true;
+  if (std::isfinite(err) && err <= std::pow(2.0, getErrorOrder()) * accuracy_) {
+    converged = project(advanced_, true, changed);
+    // Projection may also trim the error estimate's constraint-normal part.
+    if (converged && (changed || system_.getNumConstraints() > 0)) {
+      joinErrorEstimate();
+      readY(advanced_, yAdv_);
+      err = calcErrorNorm();
+    }
+  }
+  if (!converged) {
+    ++stats_.projectionFailures;
+    err = std::numeric_limits<double>::infinity();
+  }
+  const bool accepted = adjustStepSize(err, limited);
+  if (!accepted && converged) ++stats_.errorTestFailures;
+  return accepted;
+}
+
+// The accepted step becomes the advanced state; its derivative is the next f0.
+void Integrator::finishStep(double t1, bool changed) {
+  lastStepTaken_ = t1 - t0_;
   ++stats_.stepsTaken;
   acceptStep();
-  if (fsalValid_ && !changed) {
+  if (fsalValid_ && !changed)
     fAdv_.swap(fsal_);
-  } else {
+  else
     realizeDerivatives(fAdv_);
-  }
   if (!fAdv_.allFinite()) {
     nonFinite_ = NonFiniteValue{};
     recordNonFinite(fAdv_, true, t1);

@@ -50,7 +50,8 @@
 // projection the error norm is recomputed if anything changed.
 //
 // Statistics: every attempt is either taken, an error-test failure or a projection
-// failure: stepsAttempted = stepsTaken + errorTestFailures + projectionFailures.
+// failure: stepsAttempted = stepsTaken + errorTestFailures + projectionFailures
+// (Simbody also counts a projection failure as an error-test failure).
 // derivativeEvaluations counts realizations to Acceleration: one in initialize() (f0
 // of the first step), the method's per attempt, and one per taken step for the
 // derivative at its end (which is the next step's f0 and the interpolant's end slope)
@@ -199,6 +200,10 @@ class Integrator {
   };
 
   void takeOneStep(double tMax);
+  void beginStep(double tMax);
+  double chooseStepEnd(double tMax, bool& limited) const;
+  bool tryStep(double t1, bool limited, bool& changed);
+  void finishStep(double t1, bool changed);
   bool project(State& s, bool withErrorEstimate, bool& changed);
   bool adjustStepSize(double err, bool artificiallyLimited);
   double calcErrorNorm();

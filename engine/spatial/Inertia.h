@@ -109,16 +109,38 @@ inline ArticulatedInertia ArticulatedInertia::fromSpatialInertia(const SpatialIn
 }
 
 inline void ArticulatedInertia::addShiftedTo(ArticulatedInertia& parent, const Vec3& p) const {
-  // See shiftedToParent: px M is a column-wise cross product.
-  Mat33 pxC, pxBt;
-  for (int j = 0; j < 3; ++j) {
-    pxC.col(j) = p.cross(C.col(j));
-    pxBt.col(j) = p.cross(B.row(j).transpose());
-  }
-  for (int j = 0; j < 3; ++j)
-    parent.A.row(j) += p.cross(pxC.row(j).transpose()).transpose();  // - px C px
-  parent.A += A + pxBt + pxBt.transpose();
-  parent.B += B + pxC;
+  // Reads: this P = [A B; B^T C] (A, C symmetric; only their upper triangles are
+  // read) and p = p_PoBo. Writes: parent += phi(p) P phi(p)^T, i.e.
+  //   A' = A + px B^T - B px - px C px,  B' = B + px C,  C' = C  (see shiftedToParent).
+  // With W = -(B + px C / 2) px the update of A is the symmetric A + W + W^T, and
+  // products with px are cross products: (px M).col(j) = p x M.col(j),
+  // (-M px).row(j) = (p x M.row(j))^T.
+  const auto cross = [&p](double x, double y, double z) {
+    return Vec3(p.y() * z - p.z() * y, p.z() * x - p.x() * z, p.x() * y - p.y() * x);
+  };
+  const Vec3 pxC0 = cross(C(0, 0), C(0, 1), C(0, 2));
+  const Vec3 pxC1 = cross(C(0, 1), C(1, 1), C(1, 2));
+  const Vec3 pxC2 = cross(C(0, 2), C(1, 2), C(2, 2));
+  Mat33 Y;  // B + px C / 2
+  Y.col(0) = B.col(0) + 0.5 * pxC0;
+  Y.col(1) = B.col(1) + 0.5 * pxC1;
+  Y.col(2) = B.col(2) + 0.5 * pxC2;
+  const Vec3 W0 = cross(Y(0, 0), Y(0, 1), Y(0, 2));  // rows of W, as columns
+  const Vec3 W1 = cross(Y(1, 0), Y(1, 1), Y(1, 2));
+  const Vec3 W2 = cross(Y(2, 0), Y(2, 1), Y(2, 2));
+  Mat33& Ap = parent.A;
+  Ap(0, 0) += A(0, 0) + 2 * W0.x();
+  Ap(1, 1) += A(1, 1) + 2 * W1.y();
+  Ap(2, 2) += A(2, 2) + 2 * W2.z();
+  const double a01 = A(0, 1) + W0.y() + W1.x();
+  const double a02 = A(0, 2) + W0.z() + W2.x();
+  const double a12 = A(1, 2) + W1.z() + W2.y();
+  Ap(0, 1) += a01, Ap(1, 0) += a01;
+  Ap(0, 2) += a02, Ap(2, 0) += a02;
+  Ap(1, 2) += a12, Ap(2, 1) += a12;
+  parent.B.col(0) += B.col(0) + pxC0;
+  parent.B.col(1) += B.col(1) + pxC1;
+  parent.B.col(2) += B.col(2) + pxC2;
   parent.C += C;
 }
 

@@ -26,6 +26,7 @@ void System::buildSystem() {
   applied.bodyForces_G.assign(tree_.getNumBodies(), SpatialVec::Zero());
   applied.mobilityForces = Vector::Zero(tree_.nu());
   forcesIndex_ = layout->addCacheEntry("applied forces", Stage::Dynamics, std::move(applied));
+  constraints_.build(*this, *layout);
   layout_ = std::move(layout);
 }
 
@@ -89,6 +90,9 @@ void System::realizeStage(const State& s, Stage stage) const {
       const AppliedForcesCache& applied = s.getCacheEntry(forcesIndex_);
       tree_.realizeAcceleration(s, applied.mobilityForces, applied.bodyForces_G,
                                 s.updUDotCache());
+      // Constraints: multipliers, then udot from ABA with their forces added.
+      if (constraints_.size() > 0)
+        constraints_.realizeAcceleration(s, applied.mobilityForces, applied.bodyForces_G);
       Vector& zdot = s.updZDotCache();
       zdot.setZero();
       for (const auto& f : forces_) f->calcZDot(tree_, s, zdot);
@@ -112,18 +116,23 @@ double System::calcPotentialEnergy(const State& s) const {
   return pe;
 }
 
-int System::getNumConstraints() const { return 0; }
+// Constraints (engine/constraints/ConstraintSet does the work) -------------------
 
-ProjectionResult System::projectQ(State& s, double, Vector*) const {
+int System::getNumConstraints() const { return constraints_.size(); }
+
+ProjectionResult System::projectQ(State& s, double tolerance, Vector* qErrorEstimate) const {
   requireOwnState(s, "System::projectQ");
-  ProjectionResult result;
-  result.changed = tree_.normalizeQ(s.updQ());
-  return result;
+  return constraints_.projectQ(s, tolerance, qErrorEstimate);
 }
 
-ProjectionResult System::projectU(State& s, double, Vector*) const {
+ProjectionResult System::projectU(State& s, double tolerance, Vector* uErrorEstimate) const {
   requireOwnState(s, "System::projectU");
-  return ProjectionResult{};
+  return constraints_.projectU(s, tolerance, uErrorEstimate);
+}
+
+void System::assemble(State& s, double tolerance) const {
+  requireOwnState(s, "System::assemble");
+  constraints_.assemble(s, tolerance);
 }
 
 }  // namespace sinew

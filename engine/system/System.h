@@ -6,17 +6,10 @@
 #include <memory>
 #include <vector>
 
+#include "engine/constraints/ConstraintSet.h"
 #include "engine/system/ForceElement.h"
 
 namespace sinew {
-
-/// Outcome of a projection onto the constraint manifold.
-struct ProjectionResult {
-  bool converged = true;    ///< error below tolerance on return
-  bool changed = false;     ///< the state was modified
-  double finalError = 0;    ///< weighted RMS constraint error on return
-  int iterations = 0;
-};
 
 /// Dynamics-stage results: the total applied forces.
 struct AppliedForcesCache {
@@ -63,15 +56,39 @@ class System {
   double calcEnergy(const State& s) const { return calcKineticEnergy(s) + calcPotentialEnergy(s); }
 
   // Constraints (engine/constraints) ------------------------------------------
-  /// Number of constraints; 0 means projection is a no-op.
+  /// Adds a constraint (Ball, Weld, ..., CoordinateLock, CoordinateClamp); the
+  /// System owns it. Returns a reference that stays valid. Names are unique.
+  template <class C>
+  C& addConstraint(std::unique_ptr<C> constraint) {
+    C& ref = *constraint;
+    constraints_.add(std::move(constraint));
+    return ref;
+  }
+  template <class C, class... Args>
+  C& addConstraint(Args&&... args) {
+    return addConstraint(std::make_unique<C>(std::forward<Args>(args)...));
+  }
+  /// Number of constraints (clamps included); 0 means projection only
+  /// normalizes quaternions.
   int getNumConstraints() const;
-  /// Projects q onto the position constraints, within `tolerance` (weighted
-  /// RMS of the position errors), with the minimum weighted-norm correction;
-  /// also removes the constraint-normal part of `qErrorEstimate` when it is
-  /// non-empty. Quaternions are normalized. Leaves s at stage Time or lower.
+  const Constraint& getConstraint(int i) const { return constraints_.get(i); }
+  /// Equations, errors, Jacobian, multipliers and constraint forces per State.
+  const ConstraintSet& getConstraints() const { return constraints_; }
+  /// Projects q onto the position constraints, within `tolerance` (RMS of the
+  /// position errors, unit weights), with the minimum-norm correction (Newton,
+  /// at most 20 iterations, aiming at 0.1 tolerance; q restored and
+  /// converged = false when it fails); clamps coordinates; also removes the
+  /// constraint-normal part of `qErrorEstimate` when it is non-empty.
+  /// Quaternions are normalized. On return s is realized to Position.
   ProjectionResult projectQ(State& s, double tolerance, Vector* qErrorEstimate = nullptr) const;
-  /// The same for u onto the velocity constraints (holonomic and nonholonomic).
+  /// The same for u onto the velocity constraints (holonomic and nonholonomic):
+  /// one minimum-norm solve of G du = verr. On return s is realized to Velocity.
   ProjectionResult projectU(State& s, double tolerance, Vector* uErrorEstimate = nullptr) const;
+  /// Brings s's q (a guess) onto the position constraints with small changes
+  /// (damped Newton with minimum-norm steps, at most 50 iterations, RMS error
+  /// <= tolerance), then projects u. Throws std::runtime_error naming the
+  /// constraint with the largest residual when it cannot (q is then restored).
+  void assemble(State& s, double tolerance = 1e-10) const;
 
   /// Throws std::invalid_argument when `s` was not made by this System.
   void requireOwnState(const State& s, const char* caller) const;
@@ -84,6 +101,7 @@ class System {
   std::vector<std::unique_ptr<ForceElement>> forces_;
   std::shared_ptr<const StateLayout> layout_;
   CacheIndex<AppliedForcesCache> forcesIndex_;
+  ConstraintSet constraints_;
 };
 
 }  // namespace sinew

@@ -2,12 +2,22 @@
 
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 namespace sinew {
 namespace {
 
 bool isIdentity(const Transform& X) {
   return X.p().isZero(0.0) && X.R().matrix().isIdentity(0.0);
+}
+
+// Kinds whose qdot = u (they derive from QDotEqualsU and do not override it).
+template <class Mob>
+constexpr bool qDotEqualsU() {
+  if constexpr (Mob::kNq == Eigen::Dynamic)
+    return false;
+  else
+    return std::is_base_of_v<QDotEqualsU<Mob::kNq>, Mob>;
 }
 
 }  // namespace
@@ -58,7 +68,13 @@ BodyIndex MultibodyTree::addBody(const std::string& name, BodyIndex parent,
 void MultibodyTree::finalize(StateLayout& layout) {
   if (finalized_) throw std::logic_error("MultibodyTree::finalize: already finalized");
   nq_ = nu_ = 0;
+  qDotIsU_ = true;
+  X_PFIsTranslation_.clear();
   for (Body& b : bodies_) {
+    X_PFIsTranslation_.push_back(b.X_PF.R().matrix().isIdentity(0.0));
+    qDotIsU_ = qDotIsU_ && std::visit([](const auto& m) {
+      return qDotEqualsU<std::decay_t<decltype(m)>>();
+    }, b.mobilizer);
     b.qStart = nq_;
     b.uStart = nu_;
     nq_ += b.nq;

@@ -134,6 +134,10 @@ class MultibodyTree {
   void requireFinalized(const char* caller) const;
 
   std::vector<Body> bodies_;
+  /// Per body, set by finalize(): X_PF is a pure translation, so R_GF = R_GP.
+  std::vector<char> X_PFIsTranslation_;
+  /// Set by finalize(): every mobilizer has qdot = u, so calcQDot is a copy.
+  bool qDotIsU_ = false;
   int nq_ = 0, nu_ = 0;
   bool finalized_ = false;
   CacheIndex<TreeCache> cacheIndex_;

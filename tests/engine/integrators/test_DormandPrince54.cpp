@@ -40,7 +40,7 @@ TEST_CASE("DOPRI5 converges with global order 5 at fixed steps") {
   }
 }
 
-TEST_CASE("DOPRI5 achieves the requested accuracy on x'' = -x, also between steps") {
+TEST_CASE("DOPRI5 achieves the requested accuracy on the oscillator also between steps") {
   const auto system = springSlider(1.0);
   const double T = 2 * kPi;
   for (double acc : {1e-4, 1e-5, 1e-6, 1e-7, 1e-8}) {

@@ -46,7 +46,7 @@ bool contains(const std::string& text, const std::string& part) {
 
 }  // namespace
 
-TEST_CASE("reporting at fixed intervals leaves the final state unchanged, bit for bit") {
+TEST_CASE("reporting at fixed intervals leaves the final state bitwise unchanged") {
   const auto system = buildSystem(rodChain(5));
   const State s0 = chainState(*system, 0.5);
   for (const char* method : kMethods) {

@@ -10,7 +10,7 @@
 #
 # Debian's Simbody is built without NDEBUG and its classes change layout with
 # NDEBUG, so this folder is compiled without -DNDEBUG (which keeps Simbody's
-# debug checks on: see /work/shared/notes/peer-benchmarks.md for the cost).
+# debug checks on, which makes it 2-2.5x slower than a Release build of Simbody).
 foreach(config RELEASE RELWITHDEBINFO MINSIZEREL DEBUG)
   string(REPLACE "-DNDEBUG" "" CMAKE_CXX_FLAGS_${config} "${CMAKE_CXX_FLAGS_${config}}")
 endforeach()

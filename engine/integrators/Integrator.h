@@ -1,8 +1,8 @@
 #pragma once
 // Integrator: the base of Sinew's integrators over a State's continuous variables
 // y = (q, u, z), with Simbody's stepping, reporting, error-norm and step-size
-// semantics (AbstractIntegratorRep, IntegratorRep; /work/shared/notes/simbody-numerics.md
-// 2.1-2.4), so that results are comparable step for step. A method (RungeKuttaMerson,
+// semantics (as Simbody 3.7's AbstractIntegratorRep and IntegratorRep behave), so
+// that results are comparable step for step. A method (RungeKuttaMerson,
 // DormandPrince54, RungeKutta4, SemiExplicitEuler) only supplies attemptStep().
 //
 // Use:

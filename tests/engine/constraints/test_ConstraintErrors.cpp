@@ -165,7 +165,8 @@ TEST_CASE("the System refuses misuse of constraints") {
                        doctest::Contains("ConstraintSet::getForces requires the state realized to "
                                          "stage Acceleration"),
                        std::logic_error);
-  CHECK_THROWS_WITH_AS(cs.calcPositionErrors(s, *std::make_unique<Vector>()),
+  Vector perr;
+  CHECK_THROWS_WITH_AS(cs.calcPositionErrors(s, perr),
                        doctest::Contains("requires the state realized to stage Position"),
                        std::logic_error);
   system.realize(s, Stage::Velocity);

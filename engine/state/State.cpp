@@ -176,9 +176,9 @@ void State::backUpTo(Stage s) const {
     if (infos[i].dependsOn > s) cacheValid_[i] = 0;
 }
 
-int State::checkedCacheIndex(int i) const {
+void State::throwBadCacheIndex(int i) const {
   requireIndex("State cache access", i, cache_.size());
-  return i;
+  throw std::logic_error("State cache access: invalid index");  // not reached
 }
 
 void State::throwStageError(Stage required, const char* caller) const {

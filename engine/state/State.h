@@ -128,7 +128,11 @@ class State {
   void advanceTo(Stage s) const { stage_ = s; }
 
  private:
-  int checkedCacheIndex(int i) const;
+  int checkedCacheIndex(int i) const {
+    if (static_cast<size_t>(i) >= cache_.size()) throwBadCacheIndex(i);
+    return i;
+  }
+  [[noreturn]] void throwBadCacheIndex(int i) const;
   [[noreturn]] void throwStageError(Stage required, const char* caller) const;
 
   std::shared_ptr<const StateLayout> layout_;

@@ -26,6 +26,9 @@
 //   u:  one linear solve G du = verr, du = G^T (G G^T)^+ verr; u -= du.
 //   The error estimates lose their constraint-normal parts the same way:
 //   e_u -= A^T (A A^T)^+ A e_u (for q through N^+ and N).
+// Assembly: the same Newton steps, halved until the error decreases (at most
+// 50), then Gauss-Newton iterations toward the assembled q nearest the guess
+// (the step also removes the tangential part of q - q_guess), then projectU.
 // All workspace is allocated in the State when it is made.
 #include <memory>
 #include <string>
@@ -59,6 +62,7 @@ class ConstraintSet {
   /// Newton iteration limits.
   static constexpr int kMaxProjectionIterations = 20;
   static constexpr int kMaxAssemblyIterations = 50;
+  static constexpr int kMaxRefinementIterations = 20;
 
   // Building (System) -------------------------------------------------------------
   void add(std::unique_ptr<Constraint> constraint);
@@ -89,7 +93,8 @@ class ConstraintSet {
   void calcAccelerationErrors(const State& s, Vector& aerr) const;
   /// aerr for a given udot at the state's q, u (Velocity stage).
   void calcAccelerationErrors(const State& s, const Vector& udot, Vector& aerr) const;
-  /// G (m x nu), rows in equation order (Position stage; lazily cached).
+  /// G in its first m rows (equation order; the rest unused), nu columns
+  /// (Position stage; lazily cached per q).
   const Matrix& getJacobian(const State& s) const;
   /// b in aerr = G udot - b, resized to m (Velocity stage).
   void calcAccelerationBias(const State& s, Vector& b) const;
@@ -137,6 +142,8 @@ class ConstraintSet {
   /// Applies clamps to copies of q or u; writes back if any changed.
   bool clampQ(State& s) const;
   bool clampU(State& s) const;
+  /// Assembly's second phase: from an assembled q to the one nearest the guess.
+  void moveTowardGuess(State& s, double tolerance) const;
   /// The enabled constraint with the largest |perr| (or |verr|), that error
   /// and the equation within the constraint.
   int worstConstraint(const State& s, bool velocity, double& error, int& equation) const;

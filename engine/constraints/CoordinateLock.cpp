@@ -41,7 +41,10 @@ double CoordinateLock::getLockedValue(const State& s) const {
   return s.getDiscreteVariable(valueVariable_)[0];
 }
 
-void CoordinateLock::lock(State& s) const { lock(s, s.getQ()[coordinate_.qIndex]); }
+void CoordinateLock::lock(State& s) const {
+  requireBuilt();
+  lock(s, s.getQ()[coordinate_.qIndex]);
+}
 
 void CoordinateLock::lock(State& s, double value) const {
   requireBuilt();

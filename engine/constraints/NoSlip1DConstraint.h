@@ -8,7 +8,13 @@
 //   verr = d . (v_1(P) - v_0(P))
 //   aerr = (w_C x d) . (v_1(P) - v_0(P))
 //          + d . sum_i (+-) (a_Bio + alpha_i x r_i + w_i x (v_P - v_Bio))
-// (+ for B1, - for B0; v_P the velocity of C's station P). Keeping P at the
+// (+ for B1, - for B0; v_P the velocity of C's station P): the exact d/dt verr,
+// since the material points at P change as P slides over B0 and B1. Simbody
+// differentiates the velocities of fixed material points instead (w_i x (w_i x
+// r_i) for w_i x (v_P - v_Bio)); the two agree when d . (w_i x (v_P - v_i(P)))
+// vanishes for both bodies, as for gears on fixed axes and a wheel rolling in
+// its plane (checked in tests/oracle); Sinew's keeps verr = 0 without drift
+// in general. Keeping P at the
 // contact is the model's job: for a wheel, C is a body that carries the axle
 // but not the spin, and P sits one radius below the axle. G^T lambda: lambda d
 // at P on B1, -lambda d at P on B0; C gets no force.

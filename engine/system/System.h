@@ -84,10 +84,11 @@ class System {
   /// The same for u onto the velocity constraints (holonomic and nonholonomic):
   /// one minimum-norm solve of G du = verr. On return s is realized to Velocity.
   ProjectionResult projectU(State& s, double tolerance, Vector* uErrorEstimate = nullptr) const;
-  /// Brings s's q (a guess) onto the position constraints with small changes
-  /// (damped Newton with minimum-norm steps, at most 50 iterations, RMS error
-  /// <= tolerance), then projects u. Throws std::runtime_error naming the
-  /// constraint with the largest residual when it cannot (q is then restored).
+  /// Brings s's q (a guess) onto the position constraints (RMS error <=
+  /// tolerance) with the smallest change (damped minimum-norm Newton, at most 50
+  /// iterations, then Gauss-Newton toward the nearest assembled q), then
+  /// projects u. Throws std::runtime_error naming the constraint with the
+  /// largest residual when it cannot (q is then restored).
   void assemble(State& s, double tolerance = 1e-10) const;
 
   /// Throws std::invalid_argument when `s` was not made by this System.

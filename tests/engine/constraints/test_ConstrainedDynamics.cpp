@@ -45,7 +45,7 @@ TEST_CASE("constrained accelerations match a dense KKT solve on random trees") {
   }
 }
 
-TEST_CASE("the four-bar's loop point does not accelerate, by the tree's station kinematics") {
+TEST_CASE("the four-bar's loop point does not accelerate by the tree's station kinematics") {
   FourBar bar = makeFourBar(Rotation::bodyFixedXYZ(Vec3(0.1, 0.2, 0.3)));
   State s = bar.system->makeState();
   setClosed(s, 2.0);
@@ -189,16 +189,19 @@ TEST_CASE("constraint Jacobian and G M^-1 G^T are cached per q and realize alloc
   CHECK(cs.getJacobianEvaluationCount(s) == jacobians + 1);
   CHECK(cs.getDynamicsEvaluationCount(s) == factorizations + 1);
 
-  for (const auto& model : {randomConstrainedSystem(5)}) {
-    State t = model->makeState();
-    randomizeState(*model, t, 5);
+  // Every kind at once: realizing allocates nothing once the State exists,
+  // also when a lock is switched (the active equations change).
+  const auto model = randomConstrainedSystem(5);
+  const Constraint& lock = model->getConstraints().get(model->getConstraints().findIndex("lock"));
+  State t = model->makeState();
+  randomizeState(*model, t, 5);
+  model->realize(t, Stage::Report);
+  startCountingAllocations();
+  for (int i = 0; i < 10; ++i) {
+    t.updQ()[0] += 1e-3;
+    t.setTime(t.getTime() + 1e-3);
+    lock.setEnabled(t, i % 2 == 0);
     model->realize(t, Stage::Report);
-    startCountingAllocations();
-    for (int i = 0; i < 10; ++i) {
-      t.updQ()[0] += 1e-3;
-      t.setTime(t.getTime() + 1e-3);
-      model->realize(t, Stage::Report);
-    }
-    CHECK(stopCountingAllocations() == 0);
   }
+  CHECK(stopCountingAllocations() == 0);
 }

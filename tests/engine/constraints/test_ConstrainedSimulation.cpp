@@ -247,7 +247,7 @@ TEST_CASE("a constant-speed constraint holds u against gravity") {
   CHECK(torque == doctest::Approx(kStandardGravity * 0.5 * std::sin(1.5)).epsilon(1e-10));
 }
 
-TEST_CASE("locking a block's rotations holds them; unlocking releases them (guide 4.4.4.1)") {
+TEST_CASE("locking a block's rotations holds them and unlocking releases them (guide 4.4.4.1)") {
   // OpenSim's FreeJoint: Euler angles then translations; lock coordinates 0-2.
   System system;
   const BodyIndex block = system.updTree().addBody(

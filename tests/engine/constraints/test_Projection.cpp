@@ -205,7 +205,7 @@ TEST_CASE("a projection that cannot converge restores the state and says so") {
                        std::invalid_argument);
 }
 
-TEST_CASE("assemble brings a rough guess onto the constraints, or says which one fails") {
+TEST_CASE("assemble brings a rough guess onto the constraints or says which one fails") {
   FourBar bar = makeFourBar();
   const System& system = *bar.system;
   State s = system.makeState();
@@ -217,6 +217,25 @@ TEST_CASE("assemble brings a rough guess onto the constraints, or says which one
   CHECK(rmsVelocityError(system, s) <= 1e-10);
   // The nearby branch (elbow up), not a far one.
   CHECK((s.getQ() - closed).norm() < 0.5);
+  // The nearest assembled configuration: q - guess is normal to the loop's
+  // manifold (N = 1 for pins), i.e. in the range of P^T.
+  {
+    const Vec3 guess = closed + Vec3(0.25, -0.3, 0.2);
+    system.realize(s, Stage::Position);
+    const Matrix P = positionJacobian(system, s);
+    const Vector d = s.getQ() - guess;
+    const Vector normalPart = P.transpose() * P.transpose().completeOrthogonalDecomposition().solve(d);
+    CHECK((d - normalPart).norm() <= 1e-8);
+    // and no other assembled q nearby is closer: perturb along the manifold.
+    State t = s;
+    const Vector tangent = (Matrix::Identity(3, 3) -
+                            P.completeOrthogonalDecomposition().pseudoInverse() * P) * Vector::Ones(3);
+    for (double eps : {-1e-3, 1e-3}) {
+      t.updQ() = s.getQ() + eps * tangent.normalized();
+      REQUIRE(system.projectQ(t, 1e-12).converged);
+      CHECK((t.getQ() - guess).norm() > (s.getQ() - guess).norm());
+    }
+  }
 
   SUBCASE("an unreachable loop") {
     System far;

@@ -295,6 +295,68 @@ void ConstraintSet::calcAccelerationErrors(const State& s, const Vector& udot,
   accelerationErrors(s, A, udot, aerr);
 }
 
+void ConstraintSet::multiplyByG(const State& s, const Vector& v, Vector& Gv) const {
+  requireBuilt("ConstraintSet::multiplyByG");
+  s.requireStage(Stage::Position, "ConstraintSet::multiplyByG");
+  const MultibodyTree& tree = system_->getTree();
+  if (v.size() != tree.nu()) {
+    std::ostringstream out;
+    out << "ConstraintSet::multiplyByG: v has the wrong size; got " << v.size() << ", expected "
+        << tree.nu();
+    throw std::invalid_argument(out.str());
+  }
+  const Equations& e = equations(s);
+  Workspace& ws = workspace(s);
+  Gv.resize(e.m);
+  // verr is affine in (V, u): G v = verr(J v, v) - verr(0, 0).
+  calcBodyVelocitiesFromU(tree, s, span(v), ws.bodyMotion);
+  ws.column.setZero();
+  const ConstraintContext ctx(tree, s);
+  double local[Constraint::kMaxEquations], offset[Constraint::kMaxEquations];
+  for (int i : e.active) {
+    const Constraint& c = *constraints_[i];
+    const int k = c.getNumEquations();
+    c.calcVelocityErrors(ctx, ws.bodyMotion, span(v), std::span<double>(local, k));
+    // ws.bodyForces is all zeros between uses: the body velocities of u = 0.
+    c.calcVelocityErrors(ctx, ws.bodyForces, span(ws.column), std::span<double>(offset, k));
+    for (int j = 0; j < k; ++j)
+      Gv[rowOf(c, e.holonomicRow[i], e.nonholonomicRow[i], j)] = local[j] - offset[j];
+  }
+}
+
+void ConstraintSet::multiplyByGTranspose(const State& s, const Vector& lambda,
+                                         Vector& f) const {
+  requireBuilt("ConstraintSet::multiplyByGTranspose");
+  s.requireStage(Stage::Position, "ConstraintSet::multiplyByGTranspose");
+  const Equations& e = equations(s);
+  if (lambda.size() != e.m) {
+    std::ostringstream out;
+    out << "ConstraintSet::multiplyByGTranspose: lambda has the wrong size; got "
+        << lambda.size() << ", expected " << e.m << " (the active equations)";
+    throw std::invalid_argument(out.str());
+  }
+  const MultibodyTree& tree = system_->getTree();
+  Workspace& ws = workspace(s);
+  ws.totalMobilityForces.setZero();
+  for (SpatialVec& F : ws.totalBodyForces) F.setZero();
+  const ConstraintContext ctx(tree, s);
+  double local[Constraint::kMaxEquations];
+  for (int i : e.active) {
+    const Constraint& c = *constraints_[i];
+    const int k = c.getNumEquations();
+    for (int j = 0; j < k; ++j) local[j] = lambda[rowOf(c, e.holonomicRow[i], e.nonholonomicRow[i], j)];
+    const auto& bodies = c.getConstrainedBodies();
+    const auto& mobilities = c.getConstrainedMobilities();
+    const std::span<SpatialVec> F(ws.localForces.data(), bodies.size());
+    const std::span<double> fm(ws.localMobility.data(), mobilities.size());
+    c.calcGTransposeLambda(ctx, std::span<const double>(local, k), F, fm);
+    for (size_t j = 0; j < bodies.size(); ++j) ws.totalBodyForces[bodies[j]] += F[j];
+    for (size_t j = 0; j < mobilities.size(); ++j) ws.totalMobilityForces[mobilities[j]] += fm[j];
+  }
+  tree.multiplyBySystemJacobianTranspose(s, ws.totalBodyForces, f);
+  f += ws.totalMobilityForces;
+}
+
 void ConstraintSet::calcAccelerationBias(const State& s, Vector& b) const {
   calcAccelerationErrors(s, Vector::Zero(system_->getTree().nu()), b);
   b = -b;

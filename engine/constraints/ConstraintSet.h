@@ -96,6 +96,12 @@ class ConstraintSet {
   /// G in its first m rows (equation order; the rest unused), nu columns
   /// (Position stage; lazily cached per q).
   const Matrix& getJacobian(const State& s) const;
+  /// Gv = G v in O(n) (one J v pass and the constraints' velocity equations;
+  /// Position stage), resized to m.
+  void multiplyByG(const State& s, const Vector& v, Vector& Gv) const;
+  /// f = G^T lambda in O(n) (the constraints' forces, one J^T pass; Position
+  /// stage), resized to nu. lambda has m entries.
+  void multiplyByGTranspose(const State& s, const Vector& lambda, Vector& f) const;
   /// b in aerr = G udot - b, resized to m (Velocity stage).
   void calcAccelerationBias(const State& s, Vector& b) const;
   /// Multipliers, resized to m (Acceleration stage).

@@ -128,6 +128,37 @@ TEST_CASE("the Jacobian built from constraint forces is d verr / du") {
   }
 }
 
+TEST_CASE("the O(n) products G v and G^T lambda match the Jacobian") {
+  for (unsigned seed : kSeeds) {
+    CAPTURE(seed);
+    const auto system = randomConstrainedSystem(seed);
+    const ConstraintSet& cs = system->getConstraints();
+    State s = randomState(*system, 120 + seed);
+    system->realize(s, Stage::Position);
+    const int m = cs.getNumEquations(s);
+    const Matrix G = cs.getJacobian(s).topRows(m);
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> d(-1, 1);
+    Vector v(s.nu()), lambda(m), Gv, GtLambda;
+    for (int i = 0; i < v.size(); ++i) v[i] = d(rng);
+    for (int i = 0; i < m; ++i) lambda[i] = d(rng);
+    cs.multiplyByG(s, v, Gv);
+    cs.multiplyByGTranspose(s, lambda, GtLambda);
+    CHECK((Gv - G * v).norm() <= 1e-12 * std::max(1.0, Gv.norm()));
+    CHECK((GtLambda - G.transpose() * lambda).norm() <= 1e-12 * std::max(1.0, GtLambda.norm()));
+  }
+  const auto system = randomConstrainedSystem(1);
+  State s = system->makeState();
+  system->realize(s, Stage::Position);
+  Vector out;
+  CHECK_THROWS_WITH_AS(system->getConstraints().multiplyByGTranspose(s, Vector::Zero(3), out),
+                       doctest::Contains("lambda has the wrong size; got 3, expected 18"),
+                       std::invalid_argument);
+  CHECK_THROWS_WITH_AS(system->getConstraints().multiplyByG(s, Vector::Zero(3), out),
+                       doctest::Contains("v has the wrong size; got 3, expected"),
+                       std::invalid_argument);
+}
+
 TEST_CASE("acceleration errors are G udot - b") {
   const auto system = randomConstrainedSystem(7);
   const ConstraintSet& cs = system->getConstraints();

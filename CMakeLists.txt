@@ -67,6 +67,9 @@ foreach(area IN LISTS SINEW_AREAS)
   endif()
 endforeach()
 
+# --- The `sinew` command -----------------------------------------------------
+add_subdirectory(apps)
+
 # --- Tests, benchmarks, examples --------------------------------------------
 if(SINEW_BUILD_TESTS)
   enable_testing()

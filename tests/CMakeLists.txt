@@ -33,6 +33,13 @@ foreach(area IN LISTS SINEW_AREAS)
   endif()
 endforeach()
 
+# The `sinew` command's argument parsing (apps/sinew/CommandLine.h).
+file(GLOB apps_test_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/apps/*.cpp")
+add_executable(sinew_apps_tests main.cpp ${apps_test_sources})
+target_link_libraries(sinew_apps_tests PRIVATE sinew_cli doctest::doctest)
+sinew_warnings(sinew_apps_tests)
+doctest_discover_tests(sinew_apps_tests WORKING_DIRECTORY "${PROJECT_BINARY_DIR}")
+
 # Oracle tests against Simbody, when Simbody is installed.
 find_package(Simbody QUIET)
 if(Simbody_FOUND)

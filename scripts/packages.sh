@@ -1,6 +1,6 @@
 # Debian 12 packages Sinew's scripts need, and a function that installs the
 # missing ones. Sourced by scripts/demo.sh and scripts/test.sh; add new
-# dependencies here (e.g. libfcl-dev libccd-dev libtinyxml2-dev libtinyobjloader-dev).
+# dependencies here (e.g. libfcl-dev libccd-dev for contact).
 # shellcheck shell=bash
 
 # Needed to configure and build everything (the demo included).
@@ -10,6 +10,8 @@ SINEW_BUILD_PACKAGES=(
   libeigen3-dev
   doctest-dev
   libbenchmark-dev
+  libtinyxml2-dev
+  libtinyobjloader-dev
 )
 
 # Needed in addition by the tests: Simbody is the oracle.

@@ -1,0 +1,88 @@
+#pragma once
+// Actuators: forces driven by a control (category "Force"; isA("Actuator")).
+// Common properties: min_control (-Inf), max_control (Inf); the control is a
+// value per State (a discrete variable, default 0) read through getControl(s):
+// the hook a later Controller drives. Controls are not clamped to
+// [min_control, max_control] (OpenSim 4 removed that for non-muscles).
+//   CoordinateActuator   coordinate, optimal_force (1): tau = optimal_force * control
+//                        on the coordinate's mobility
+//   PointActuator        body, point (0 0 0), point_is_global (false), direction
+//                        (1 0 0; normalized), force_is_global (false), optimal_force (1)
+//   TorqueActuator       bodyA, bodyB, axis (0 0 1; normalized), torque_is_global
+//                        (true), optimal_force (1): torque on bodyA, its opposite on bodyB
+#include "model/Forces.h"
+
+namespace sinew::model {
+
+class Actuator : public Force {
+ public:
+  bool isA(std::string_view category) const override;
+  double getMinControl() const { return getDouble(minControl_); }
+  double getMaxControl() const { return getDouble(maxControl_); }
+  void setMinControl(double v) { setDouble(minControl_, v); }
+  void setMaxControl(double v) { setDouble(maxControl_, v); }
+  double getOptimalForce() const { return getDouble(optimalForce_); }
+  void setOptimalForce(double f) { setDouble(optimalForce_, f); }
+
+  /// The control in s (after Model::initSystem(); throws otherwise).
+  double getControl(const State& s) const;
+  /// Backs s up to Velocity (forces change).
+  void setControl(State& s, double control) const;
+
+  struct Binding {
+    std::shared_ptr<const struct ModelBuild> build;
+    int controlVariable = -1;
+  };
+  void bind(Binding b) const { binding_.value = std::move(b); }
+  void validate() const override;
+
+ protected:
+  explicit Actuator(std::string name);
+  /// optimal_force is added by each kind after its own properties (OpenSim's order).
+  int minControl_, maxControl_, optimalForce_;
+
+ private:
+  const Binding& requireBound(const char* caller, const State& s) const;
+  mutable NotCopied<Binding> binding_;
+};
+
+class CoordinateActuator final : public ComponentBase<CoordinateActuator, Actuator> {
+ public:
+  explicit CoordinateActuator(std::string coordinate = {});
+  const char* typeName() const override { return "CoordinateActuator"; }
+  const std::string& getCoordinateName() const { return getString(coordinate_); }
+  void validate() const override;
+  void addToSystem(BuildContext& context) const override;
+
+ private:
+  int coordinate_;
+};
+
+class PointActuator final : public ComponentBase<PointActuator, Actuator> {
+ public:
+  explicit PointActuator(std::string body = {});
+  const char* typeName() const override { return "PointActuator"; }
+  void setPoint(const Vec3& p) { setVec3(point_, p); }
+  void setPointIsGlobal(bool g) { setBool(pointIsGlobal_, g); }
+  void setDirection(const Vec3& d) { setVec3(direction_, d); }
+  void setForceIsGlobal(bool g) { setBool(forceIsGlobal_, g); }
+  void validate() const override;
+  void addToSystem(BuildContext& context) const override;
+
+ private:
+  int body_, point_, pointIsGlobal_, direction_, forceIsGlobal_;
+};
+
+class TorqueActuator final : public ComponentBase<TorqueActuator, Actuator> {
+ public:
+  TorqueActuator();
+  TorqueActuator(std::string bodyA, std::string bodyB, const Vec3& axis, bool torqueIsGlobal = true);
+  const char* typeName() const override { return "TorqueActuator"; }
+  void validate() const override;
+  void addToSystem(BuildContext& context) const override;
+
+ private:
+  int bodyA_, bodyB_, axis_, torqueIsGlobal_;
+};
+
+}  // namespace sinew::model

@@ -26,25 +26,32 @@ void BallConstraint::calcPositionErrors(const ConstraintContext& c,
 void BallConstraint::calcVelocityErrors(const ConstraintContext& c,
                                         std::span<const SpatialVec> V_GB,
                                         std::span<const double>, std::span<double> verr) const {
-  Eigen::Map<Vec3>(verr.data()) = stationVelocity(V_GB[b_], stationOffset(c, b_, p_BB_)) -
-                                  stationVelocity(V_GB[a_], stationOffset(c, a_, p_AA_));
+  const Vec3 r_b = stationOffset(c, b_, p_BB_);
+  Eigen::Map<Vec3>(verr.data()) = stationVelocity(V_GB[b_], r_b) -
+                                  stationVelocity(V_GB[a_], coincidentOffset(c, r_b));
 }
 
 void BallConstraint::calcAccelerationErrors(const ConstraintContext& c,
                                             std::span<const SpatialVec> A_GB,
                                             std::span<const double>,
                                             std::span<double> aerr) const {
-  const Vec3 aB = stationAcceleration(A_GB[b_], angular(c.V_GB(b_)), stationOffset(c, b_, p_BB_));
-  const Vec3 aA = stationAcceleration(A_GB[a_], angular(c.V_GB(a_)), stationOffset(c, a_, p_AA_));
-  Eigen::Map<Vec3>(aerr.data()) = aB - aA;
+  const Vec3 r_b = stationOffset(c, b_, p_BB_);
+  const Vec3 aB = stationAcceleration(A_GB[b_], angular(c.V_GB(b_)), r_b);
+  const Vec3 aC = stationAcceleration(A_GB[a_], angular(c.V_GB(a_)), coincidentOffset(c, r_b));
+  Eigen::Map<Vec3>(aerr.data()) = aB - aC;
 }
 
 void BallConstraint::calcGTransposeLambda(const ConstraintContext& c,
                                           std::span<const double> lambda,
                                           std::span<SpatialVec> F_GB, std::span<double>) const {
   const Eigen::Map<const Vec3> f(lambda.data());
-  F_GB[slotB_] = stationForce(stationOffset(c, b_, p_BB_), f);
-  F_GB[slotA_] = stationForce(stationOffset(c, a_, p_AA_), -f);
+  const Vec3 r_b = stationOffset(c, b_, p_BB_);
+  F_GB[slotB_] = stationForce(r_b, f);
+  F_GB[slotA_] = stationForce(coincidentOffset(c, r_b), -f);
+}
+
+Vec3 BallConstraint::coincidentOffset(const ConstraintContext& c, const Vec3& r_b) const {
+  return c.X_GB(b_).p() + r_b - c.X_GB(a_).p();
 }
 
 }  // namespace sinew

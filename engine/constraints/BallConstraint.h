@@ -1,13 +1,18 @@
 #pragma once
 // Ball (coincident points; Simbody's Constraint::Ball): station a fixed on body
 // A and station b fixed on body B are kept at the same place. Three holonomic
-// equations, in G:
+// equations, in G, with C the point of A coincident with b (r_C = p_b - o_A):
 //   perr = p_b - p_a
-//   verr = v_b - v_a
-//   aerr = a_b - a_a
-// (station kinematics in ConstraintKinematics.h). G^T lambda is the force
-// lambda at b on B and -lambda at a on A; the constraint applies the opposite:
-// +lambda on A at a, -lambda on B at b.
+//   verr = v_b - v_C   = d/dt perr - w_A x perr
+//   aerr = a_b - a_C   (a_C: the acceleration of A's material point at r_C)
+// (station kinematics in ConstraintKinematics.h). As in Simbody, the force acts
+// at b's location on both bodies, so action and reaction share a line even when
+// the points are apart: G^T lambda is lambda at b on B and -lambda at C on A;
+// the constraint applies the opposite. On the manifold (perr = 0) these are
+// the plain derivatives; off it (inside a step, before projection) this form
+// gives Simbody's accelerations, hence Simbody's error estimates and steps.
+// (Simbody writes the rows in the bodies' common ancestor frame; when that is
+// not ground its rows are these rotated, and its aerr differs by a term in verr.)
 #include "engine/constraints/Constraint.h"
 
 namespace sinew {
@@ -31,6 +36,8 @@ class BallConstraint final : public Constraint {
 
  private:
   void bindToTree(const MultibodyTree& tree) override;
+  /// r_C = p_b - o_A (in G) for b's offset r_b from Bo.
+  Vec3 coincidentOffset(const ConstraintContext& c, const Vec3& r_b) const;
 
   BodyIndex a_, b_;
   Vec3 p_AA_, p_BB_;

@@ -76,11 +76,12 @@ void ConstraintSet::build(const System& system, StateLayout& layout) {
   ws.localForces.assign(std::max<size_t>(maxBodies, 1), SpatialVec::Zero());
   ws.localMobility = Vector::Zero(static_cast<int>(std::max<size_t>(maxMobilities, 1)));
   for (Vector* v : {&ws.totalMobilityForces, &ws.column, &ws.column2, &ws.du, &ws.du2,
-                    &ws.uSaved, &ws.uWork})
+                    &ws.uSaved, &ws.uWork, &ws.uScale})
     v->setZero(nu);
   for (Vector* v : {&ws.dq, &ws.qSaved, &ws.qWork}) v->setZero(nq);
   for (Vector* v : {&ws.perr, &ws.verr, &ws.rhs, &ws.y}) v->setZero(m);
   ws.normal = Matrix::Zero(m, m);
+  ws.scaledG = Matrix::Zero(m, nu);
   ws.normalFactor.reserve(m);
   workspaceIndex_ = layout.addCacheEntry("constraints: workspace", Stage::Topology,
                                          std::move(ws));

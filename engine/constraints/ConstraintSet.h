@@ -18,14 +18,20 @@
 // the basic solution. The forces a constraint applies are -G_c^T lambda_c.
 //
 // Projection (Simbody's projectQ / projectU; notes/simbody-numerics.md 2.4),
-// unit weights: the minimum-norm correction in u-space, mapped to q by N.
-//   q:  Newton on perr: solve (P N) du = perr with du = A^T (A A^T)^+ perr,
+// unit weights:
+//   q:  the minimum-norm correction in u-space, mapped to q by N. Newton on perr: solve (P N) du = perr with du = A^T (A A^T)^+ perr,
 //       A = P N = G's holonomic rows; q -= N du; quaternions normalized; until
 //       RMS(perr) <= 0.1 tol, at most 20 iterations (stop early if the error
 //       grows after the second). If RMS(perr) > tol at the end, q is restored.
-//   u:  one linear solve G du = verr, du = G^T (G G^T)^+ verr; u -= du.
-//   The error estimates lose their constraint-normal parts the same way:
-//   e_u -= A^T (A A^T)^+ A e_u (for q through N^+ and N).
+//   u:  the correction of least |D^-1 du|, D = diag(max(|u_i|, 1)) (relative
+//       for fast speeds), G factored once, at most 7 solves.
+//   As in Simbody: nothing is done (estimates included) while the RMS error is
+//   within tolerance; a state whose RMS error exceeds `projectionLimit` is not
+//   projected (converged = false; the integrator passes max(2 tol, sqrt(tol)),
+//   so that Newton starts near its quadratic regime); a diverging iteration is
+//   stopped at its previous iterate. When the state was projected, the error
+//   estimate loses its constraint-normal part the same way:
+//   e_q -= N A^T (A A^T)^+ A N^+ e_q,  e_u -= D A'^T (A' A'^T)^+ G e_u, A' = G D.
 // Assembly: the same Newton steps, halved until the error decreases (at most
 // 50), then Gauss-Newton iterations toward the assembled q nearest the guess
 // (the step also removes the tangential part of q - q_guess), then projectU.
@@ -61,6 +67,7 @@ class ConstraintSet {
  public:
   /// Newton iteration limits.
   static constexpr int kMaxProjectionIterations = 20;
+  static constexpr int kMaxVelocityProjectionIterations = 7;
   static constexpr int kMaxAssemblyIterations = 50;
   static constexpr int kMaxRefinementIterations = 20;
 
@@ -117,8 +124,10 @@ class ConstraintSet {
   /// accelerations from ABA with the constraint forces added.
   void realizeAcceleration(const State& s, const Vector& mobilityForces,
                            const std::vector<SpatialVec>& bodyForces_G) const;
-  ProjectionResult projectQ(State& s, double tolerance, Vector* qErrorEstimate) const;
-  ProjectionResult projectU(State& s, double tolerance, Vector* uErrorEstimate) const;
+  ProjectionResult projectQ(State& s, double tolerance, Vector* qErrorEstimate,
+                            double projectionLimit) const;
+  ProjectionResult projectU(State& s, double tolerance, Vector* uErrorEstimate,
+                            double projectionLimit) const;
   void assemble(State& s, double tolerance) const;
 
  private:
@@ -145,6 +154,9 @@ class ConstraintSet {
   void factorNormalMatrix(const State& s, int rows) const;
   /// du = A^T (A A^T)^+ r for the factored A (first `rows` of r used).
   void minimumNormSolve(const State& s, int rows, const Vector& r, Vector& du) const;
+  /// The same for A = G D, D = diag(ws.uScale): factors A A^T; du = D A^T (A A^T)^+ r.
+  void factorScaledNormalMatrix(const State& s, int rows) const;
+  void scaledMinimumNormSolve(const State& s, int rows, const Vector& r, Vector& du) const;
   /// Applies clamps to copies of q or u; writes back if any changed.
   bool clampQ(State& s) const;
   bool clampU(State& s) const;

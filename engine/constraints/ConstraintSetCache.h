@@ -49,9 +49,10 @@ struct ConstraintSet::Workspace {
   Vector localMobility;                    ///< largest constrained-mobility count
   Vector totalMobilityForces, column, column2, du, du2;  ///< nu
   Vector dq, qSaved, qWork;                ///< nq
-  Vector uSaved, uWork;                    ///< nu
+  Vector uSaved, uWork, uScale;            ///< nu
   Vector perr, verr, rhs, y;               ///< maxEquations
   Matrix normal;                           ///< maxEquations^2: A A^T
+  Matrix scaledG;                          ///< maxEquations x nu: G D (projectU)
   PivotedLdlt normalFactor;
 };
 

@@ -2,6 +2,7 @@
 // (ConstraintSet.h documents the method).
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -27,6 +28,23 @@ void ConstraintSet::minimumNormSolve(const State& s, int rows, const Vector& r,
   Workspace& ws = workspace(s);
   ws.normalFactor.solve(r, ws.y);
   du.noalias() = G.topRows(rows).transpose() * ws.y.head(rows);
+}
+
+void ConstraintSet::factorScaledNormalMatrix(const State& s, int rows) const {
+  const Matrix& G = jacobian(s).G;
+  Workspace& ws = workspace(s);
+  ws.scaledG.topRows(rows).noalias() = G.topRows(rows) * ws.uScale.asDiagonal();
+  ws.normal.topLeftCorner(rows, rows).noalias() =
+      ws.scaledG.topRows(rows) * ws.scaledG.topRows(rows).transpose();
+  ws.normalFactor.factor(ws.normal, rows);
+}
+
+void ConstraintSet::scaledMinimumNormSolve(const State& s, int rows, const Vector& r,
+                                           Vector& du) const {
+  Workspace& ws = workspace(s);
+  ws.normalFactor.solve(r, ws.y);
+  du.noalias() = ws.scaledG.topRows(rows).transpose() * ws.y.head(rows);
+  du.array() *= ws.uScale.array();
 }
 
 bool ConstraintSet::clampQ(State& s) const {
@@ -55,8 +73,8 @@ bool ConstraintSet::clampU(State& s) const {
   return true;
 }
 
-ProjectionResult ConstraintSet::projectQ(State& s, double tolerance,
-                                         Vector* qErrorEstimate) const {
+ProjectionResult ConstraintSet::projectQ(State& s, double tolerance, Vector* qErrorEstimate,
+                                         double projectionLimit) const {
   requireTolerance("System::projectQ", tolerance);
   requireEstimateSize("System::projectQ", qErrorEstimate, system_->getTree().nq());
   const System& system = *system_;
@@ -67,6 +85,11 @@ ProjectionResult ConstraintSet::projectQ(State& s, double tolerance,
   const int mp = equations(s).mp;
   Workspace& ws = workspace(s);
   double error = positionErrorNorm(s);
+  if (error > projectionLimit) {  // too far for a local Newton iteration
+    result.converged = false;
+    result.finalError = error;
+    return result;
+  }
   if (mp > 0 && error > tolerance) {
     ws.qSaved = s.getQ();
     const double original = error;
@@ -75,6 +98,7 @@ ProjectionResult ConstraintSet::projectQ(State& s, double tolerance,
       factorNormalMatrix(s, mp);
       minimumNormSolve(s, mp, ws.perr, ws.du);
       tree.calcQDot(s, ws.du, ws.dq);
+      ws.qWork = s.getQ();
       Vector& q = s.updQ();
       q -= ws.dq;
       tree.normalizeQ(q);
@@ -82,7 +106,12 @@ ProjectionResult ConstraintSet::projectQ(State& s, double tolerance,
       error = positionErrorNorm(s);
       result.iterations = iteration;
       if (error <= 0.1 * tolerance) break;
-      if (iteration >= 2 && error > previous) break;  // diverging
+      if (iteration >= 2 && error > previous) {  // diverging: back to the previous iterate
+        s.updQ() = ws.qWork;
+        system.realize(s, Stage::Position);
+        error = positionErrorNorm(s);
+        break;
+      }
       previous = error;
     }
     if (error > tolerance) {
@@ -95,7 +124,7 @@ ProjectionResult ConstraintSet::projectQ(State& s, double tolerance,
     }
   }
   result.finalError = error;
-  if (qErrorEstimate && qErrorEstimate->size() > 0 && mp > 0 && result.converged) {
+  if (qErrorEstimate && qErrorEstimate->size() > 0 && result.iterations > 0 && result.converged) {
     // e_q -= N A^T (A A^T)^+ A N^+ e_q at the final q.
     tree.calcUFromQDot(s, *qErrorEstimate, ws.du);
     const Matrix& G = jacobian(s).G;
@@ -108,8 +137,11 @@ ProjectionResult ConstraintSet::projectQ(State& s, double tolerance,
   return result;
 }
 
-ProjectionResult ConstraintSet::projectU(State& s, double tolerance,
-                                         Vector* uErrorEstimate) const {
+// u: the minimum correction in the norm |D^-1 du|, D = diag(max(|u_i|, 1)) from
+// the u on entry (Simbody's relative scaling: relative change for |u_i| > 1):
+//   A = G D,  du = D A^T (A A^T)^+ verr   (A A^T factored once; G is q's only).
+ProjectionResult ConstraintSet::projectU(State& s, double tolerance, Vector* uErrorEstimate,
+                                         double projectionLimit) const {
   requireTolerance("System::projectU", tolerance);
   requireEstimateSize("System::projectU", uErrorEstimate, system_->getTree().nu());
   const System& system = *system_;
@@ -122,17 +154,31 @@ ProjectionResult ConstraintSet::projectU(State& s, double tolerance,
   const int m = equations(s).m;
   Workspace& ws = workspace(s);
   double error = velocityErrorNorm(s);
+  if (error > projectionLimit) {
+    result.converged = false;
+    result.finalError = error;
+    return result;
+  }
   if (m > 0 && error > tolerance) {
     ws.uSaved = s.getU();
+    ws.uScale = s.getU().cwiseAbs().cwiseMax(1.0);
     const double original = error;
-    factorNormalMatrix(s, m);  // G depends on q only: factored once
-    for (int iteration = 1; iteration <= 2; ++iteration) {
-      minimumNormSolve(s, m, ws.verr, ws.du);
+    factorScaledNormalMatrix(s, m);
+    double previous = error;
+    for (int iteration = 1; iteration <= kMaxVelocityProjectionIterations; ++iteration) {
+      scaledMinimumNormSolve(s, m, ws.verr, ws.du);
       s.updU() -= ws.du;
       system.realize(s, Stage::Velocity);
       error = velocityErrorNorm(s);
       result.iterations = iteration;
       if (error <= 0.1 * tolerance) break;
+      if (iteration >= 2 && error > previous) {  // diverging: back to the previous iterate
+        s.updU() += ws.du;
+        system.realize(s, Stage::Velocity);
+        error = velocityErrorNorm(s);
+        break;
+      }
+      previous = error;
     }
     if (error > tolerance) {
       s.updU() = ws.uSaved;
@@ -144,11 +190,11 @@ ProjectionResult ConstraintSet::projectU(State& s, double tolerance,
     }
   }
   result.finalError = error;
-  if (uErrorEstimate && uErrorEstimate->size() > 0 && m > 0 && result.converged) {
+  if (uErrorEstimate && uErrorEstimate->size() > 0 && result.iterations > 0 && result.converged) {
+    // e_u -= D A^T (A A^T)^+ G e_u, with the factorization above.
     const Matrix& G = jacobian(s).G;
     ws.rhs.head(m).noalias() = G.topRows(m) * (*uErrorEstimate);
-    factorNormalMatrix(s, m);
-    minimumNormSolve(s, m, ws.rhs, ws.du);
+    scaledMinimumNormSolve(s, m, ws.rhs, ws.du);
     *uErrorEstimate -= ws.du;
   }
   return result;
@@ -273,7 +319,8 @@ void ConstraintSet::assemble(State& s, double tolerance) const {
     throw std::runtime_error(out.str());
   }
   if (mp > 0) moveTowardGuess(s, tolerance);
-  const ProjectionResult velocities = projectU(s, tolerance, nullptr);
+  const ProjectionResult velocities =
+      projectU(s, tolerance, nullptr, std::numeric_limits<double>::infinity());
   if (!velocities.converged) {
     double worstError = 0;
     int equation = 0;

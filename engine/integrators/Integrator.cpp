@@ -370,13 +370,16 @@ bool Integrator::adjustStepSize(double err, bool artificiallyLimited) {
   return accepted;
 }
 
-bool Integrator::project(State& s, bool withErrorEstimate, bool& changed) {
+// q then u, with Simbody's projection limit inside steps (Integrator.h, "Projection").
+bool Integrator::project(State& s, bool withinStep, bool& changed) {
   const double tolerance = getConstraintTolerance();
+  const double limit = withinStep ? std::max(2 * tolerance, std::sqrt(tolerance))
+                                  : System::kNoProjectionLimit;
   const ProjectionResult rq =
-      system_.projectQ(s, tolerance, withErrorEstimate ? &qErr_ : nullptr);
+      system_.projectQ(s, tolerance, withinStep ? &qErr_ : nullptr, limit);
   if (!rq.converged) return false;
   const ProjectionResult ru =
-      system_.projectU(s, tolerance, withErrorEstimate ? &uErr_ : nullptr);
+      system_.projectU(s, tolerance, withinStep ? &uErr_ : nullptr, limit);
   changed = rq.changed || ru.changed;
   return ru.converged;
 }

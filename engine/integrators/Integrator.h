@@ -45,9 +45,15 @@
 //
 // Projection. After each candidate (and for every interpolated state reported),
 // System::projectQ then projectU, with the constraint tolerance (default accuracy/10)
-// and the q and u parts of the error estimate; a projection that does not converge
-// rejects the attempt (h shrinks 10x), and is counted as a projection failure. After
-// projection the error norm is recomputed if anything changed.
+// and, for a candidate, the q and u parts of the error estimate, which lose their
+// constraint-normal parts when (and only when) the candidate is projected, as in
+// Simbody (engine/constraints/ConstraintSet.h). A candidate whose RMS constraint
+// error exceeds Simbody's projection limit max(2 tol, sqrt(tol)) is not projected.
+// A projection that does not converge rejects the attempt (h shrinks 10x), and is
+// counted as a projection failure. After projection the error norm is recomputed.
+// Initial and interpolated states are projected without the limit (Simbody forces a
+// projection of the initial state even when it is within tolerance; Sinew projects
+// it only when needed, a difference below 0.1 tol).
 //
 // Statistics: every attempt is either taken, an error-test failure or a projection
 // failure: stepsAttempted = stepsTaken + errorTestFailures + projectionFailures
@@ -204,7 +210,9 @@ class Integrator {
   double chooseStepEnd(double tMax, bool& limited) const;
   bool tryStep(double t1, bool limited, bool& changed);
   void finishStep(double t1, bool changed);
-  bool project(State& s, bool withErrorEstimate, bool& changed);
+  /// withinStep: a step's candidate (its error estimate projected too, the
+  /// projection limit applied); else initial or interpolated states.
+  bool project(State& s, bool withinStep, bool& changed);
   bool adjustStepSize(double err, bool artificiallyLimited);
   double calcErrorNorm();
   double partNorm(const Vector& scale, const Vector& values) const;

@@ -120,14 +120,16 @@ double System::calcPotentialEnergy(const State& s) const {
 
 int System::getNumConstraints() const { return constraints_.size(); }
 
-ProjectionResult System::projectQ(State& s, double tolerance, Vector* qErrorEstimate) const {
+ProjectionResult System::projectQ(State& s, double tolerance, Vector* qErrorEstimate,
+                                  double projectionLimit) const {
   requireOwnState(s, "System::projectQ");
-  return constraints_.projectQ(s, tolerance, qErrorEstimate);
+  return constraints_.projectQ(s, tolerance, qErrorEstimate, projectionLimit);
 }
 
-ProjectionResult System::projectU(State& s, double tolerance, Vector* uErrorEstimate) const {
+ProjectionResult System::projectU(State& s, double tolerance, Vector* uErrorEstimate,
+                                  double projectionLimit) const {
   requireOwnState(s, "System::projectU");
-  return constraints_.projectU(s, tolerance, uErrorEstimate);
+  return constraints_.projectU(s, tolerance, uErrorEstimate, projectionLimit);
 }
 
 void System::assemble(State& s, double tolerance) const {

@@ -3,6 +3,7 @@
 // Build it, call buildSystem() (realizes Topology: the structure is frozen and
 // every State layout fixed), then make States and realize them. A built
 // System is const: many States can be realized on many threads at once.
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -74,16 +75,21 @@ class System {
   const Constraint& getConstraint(int i) const { return constraints_.get(i); }
   /// Equations, errors, Jacobian, multipliers and constraint forces per State.
   const ConstraintSet& getConstraints() const { return constraints_; }
-  /// Projects q onto the position constraints, within `tolerance` (RMS of the
-  /// position errors, unit weights), with the minimum-norm correction (Newton,
-  /// at most 20 iterations, aiming at 0.1 tolerance; q restored and
-  /// converged = false when it fails); clamps coordinates; also removes the
-  /// constraint-normal part of `qErrorEstimate` when it is non-empty.
-  /// Quaternions are normalized. On return s is realized to Position.
-  ProjectionResult projectQ(State& s, double tolerance, Vector* qErrorEstimate = nullptr) const;
-  /// The same for u onto the velocity constraints (holonomic and nonholonomic):
-  /// one minimum-norm solve of G du = verr. On return s is realized to Velocity.
-  ProjectionResult projectU(State& s, double tolerance, Vector* uErrorEstimate = nullptr) const;
+  /// Projects q onto the position constraints when their RMS error (unit
+  /// weights) exceeds `tolerance`, with the minimum-norm correction (Newton, at
+  /// most 20 iterations, aiming at 0.1 tolerance; q restored and converged =
+  /// false when it fails, or at once when the error exceeds projectionLimit);
+  /// clamps coordinates; when it projected, also removes the constraint-normal
+  /// part of `qErrorEstimate` (if non-empty). Quaternions are normalized. On
+  /// return s is realized to Position. (engine/constraints/ConstraintSet.h.)
+  ProjectionResult projectQ(State& s, double tolerance, Vector* qErrorEstimate = nullptr,
+                            double projectionLimit = kNoProjectionLimit) const;
+  /// The same for u onto the velocity constraints (holonomic and nonholonomic),
+  /// with the correction of least relative size (D = diag(max(|u_i|, 1))). On
+  /// return s is realized to Velocity.
+  ProjectionResult projectU(State& s, double tolerance, Vector* uErrorEstimate = nullptr,
+                            double projectionLimit = kNoProjectionLimit) const;
+  static constexpr double kNoProjectionLimit = std::numeric_limits<double>::infinity();
   /// Brings s's q (a guess) onto the position constraints (RMS error <=
   /// tolerance) with the smallest change (damped minimum-norm Newton, at most 50
   /// iterations, then Gauss-Newton toward the nearest assembled q), then

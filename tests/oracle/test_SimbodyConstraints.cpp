@@ -17,14 +17,12 @@
 #include "engine/math/PolynomialFunction.h"
 #include "engine/math/Sine.h"
 #include "tests/models/RandomTree.h"
+#include "tests/oracle/ConstrainedModels.h"
 #include "tests/oracle/SimbodyModels.h"
 #include "tests/oracle/simbody/SimbodyConstrainedPeer.h"
 
 namespace sinew::testing {
 namespace {
-
-using oracle::PeerConstraint;
-using oracle::PeerConstraintKind;
 
 constexpr double kTolerance = 1e-9;
 
@@ -34,129 +32,14 @@ struct ConstrainedPair {
   std::unique_ptr<oracle::SimbodyConstrainedModel> simbody;
 };
 
-/// Adds each constraint to both sides. `add` is called with the System before it is built.
-class ConstraintList {
- public:
-  void ball(int a, const Vec3& pa, int b, const Vec3& pb) {
-    PeerConstraint c = twoBody(PeerConstraintKind::Ball, a, pa, b, pb);
-    peers_.push_back(c);
-    adders_.push_back([=](System& s, const std::string& n) {
-      s.addConstraint<BallConstraint>(n, BodyIndex(a), pa, BodyIndex(b), pb);
-    });
-  }
-  void rod(int a, const Vec3& pa, int b, const Vec3& pb, double length) {
-    PeerConstraint c = twoBody(PeerConstraintKind::Rod, a, pa, b, pb);
-    c.value = length;
-    peers_.push_back(c);
-    adders_.push_back([=](System& s, const std::string& n) {
-      s.addConstraint<RodConstraint>(n, BodyIndex(a), pa, BodyIndex(b), pb, length);
-    });
-  }
-  void plane(int a, const Vec3& normal, double height, int b, const Vec3& pb) {
-    PeerConstraint c = twoBody(PeerConstraintKind::PointInPlane, a, Vec3::Zero(), b, pb);
-    c.direction = normal.normalized();
-    c.value = height;
-    peers_.push_back(c);
-    adders_.push_back([=](System& s, const std::string& n) {
-      s.addConstraint<PointInPlaneConstraint>(n, BodyIndex(a), normal, height, BodyIndex(b), pb);
-    });
-  }
-  void line(int a, const Vec3& direction, const Vec3& point, int b, const Vec3& pb) {
-    PeerConstraint c = twoBody(PeerConstraintKind::PointOnLine, a, point, b, pb);
-    c.direction = direction.normalized();
-    peers_.push_back(c);
-    adders_.push_back([=](System& s, const std::string& n) {
-      s.addConstraint<PointOnLineConstraint>(n, BodyIndex(a), direction, point, BodyIndex(b), pb);
-    });
-  }
-  void weld(int a, const Transform& X_AF, int b, const Transform& X_BM) {
-    PeerConstraint c = twoBody(PeerConstraintKind::Weld, a, Vec3::Zero(), b, Vec3::Zero());
-    c.frame1 = toPeerFrame(X_AF);
-    c.frame2 = toPeerFrame(X_BM);
-    peers_.push_back(c);
-    adders_.push_back([=](System& s, const std::string& n) {
-      s.addConstraint<WeldConstraint>(n, BodyIndex(a), X_AF, BodyIndex(b), X_BM);
-    });
-  }
-  void noSlip(int caseBody, const Vec3& p, const Vec3& d, int b0, int b1) {
-    PeerConstraint c = twoBody(PeerConstraintKind::NoSlip1D, caseBody, p, b0, Vec3::Zero());
-    c.body3 = b1;
-    c.direction = d.normalized();
-    peers_.push_back(c);
-    adders_.push_back([=](System& s, const std::string& n) {
-      s.addConstraint<NoSlip1DConstraint>(n, BodyIndex(caseBody), p, d, BodyIndex(b0),
-                                          BodyIndex(b1));
-    });
-  }
-  void speed(int body, int whichU, double value) {
-    PeerConstraint c;
-    c.kind = PeerConstraintKind::ConstantSpeed;
-    c.body1 = body;
-    c.which = whichU;
-    c.value = value;
-    peers_.push_back(c);
-    adders_.push_back([=](System& s, const std::string& n) {
-      s.addConstraint<ConstantSpeedConstraint>(n, BodyIndex(body), whichU, value);
-    });
-  }
-  void coupler(std::shared_ptr<const Function> f, int independentBody, int dependentBody) {
-    PeerConstraint c;
-    c.kind = PeerConstraintKind::CoordinateCoupler;
-    c.coordinateBodies = {independentBody, dependentBody};
-    c.coordinateQs = {0, 0};
-    c.function = std::make_shared<SinewPeerFunction>(f);
-    peers_.push_back(c);
-    adders_.push_back([=](System& s, const std::string& n) {
-      s.addConstraint<CoordinateCouplerConstraint>(
-          n, f, std::vector<CoordinateId>{{BodyIndex(independentBody), 0}},
-          CoordinateId{BodyIndex(dependentBody), 0});
-    });
-  }
-  void prescribed(std::shared_ptr<const Function> f, int body) {
-    PeerConstraint c;
-    c.kind = PeerConstraintKind::PrescribedMotion;
-    c.body1 = body;
-    c.which = 0;
-    c.function = std::make_shared<SinewPeerFunction>(f);
-    peers_.push_back(c);
-    adders_.push_back([=](System& s, const std::string& n) {
-      s.addConstraint<PrescribedMotionConstraint>(n, f, BodyIndex(body), 0);
-    });
-  }
-
-  ConstrainedPair build(const ModelSpec& spec,
-                        const std::vector<FunctionBasedAxesSpec>& axes = {}) const {
-    ConstrainedPair pair;
-    pair.sinew = std::make_unique<System>();
-    for (const BodySpec& b : spec.bodies)
-      pair.sinew->updTree().addBody(b.name, BodyIndex(b.parent), b.X_PF, b.mobilizer, b.X_BM,
-                                    b.massProperties);
-    if (spec.gravity.norm() > 0) pair.sinew->addForce<Gravity>(spec.gravity);
-    for (size_t i = 0; i < adders_.size(); ++i) {
-      std::string name = std::to_string(i);
-      name.insert(name.begin(), 'c');  // (not "c" + ...: GCC 12's false -Wrestrict)
-      adders_[i](*pair.sinew, name);
-    }
-    pair.sinew->buildSystem();
-    pair.simbody = std::make_unique<oracle::SimbodyConstrainedModel>(
-        toPeerModel(spec, *pair.sinew, axes), peers_);
-    return pair;
-  }
-
- private:
-  static PeerConstraint twoBody(PeerConstraintKind kind, int a, const Vec3& pa, int b,
-                                const Vec3& pb) {
-    PeerConstraint c;
-    c.kind = kind;
-    c.body1 = a;
-    c.body2 = b;
-    c.point1 = pa;
-    c.point2 = pb;
-    return c;
-  }
-  std::vector<PeerConstraint> peers_;
-  std::vector<std::function<void(System&, const std::string&)>> adders_;
-};
+ConstrainedPair buildPair(const ConstraintList& constraints, const ModelSpec& spec,
+                          const std::vector<FunctionBasedAxesSpec>& axes = {}) {
+  ConstrainedPair pair;
+  pair.sinew = constraints.buildSinew(spec);
+  pair.simbody = std::make_unique<oracle::SimbodyConstrainedModel>(
+      toPeerModel(spec, *pair.sinew, axes), constraints.peers());
+  return pair;
+}
 
 bool plainCoordinates(const Mobilizer& m) {
   const std::string kind = mobilizerKindName(m);
@@ -186,7 +69,7 @@ TEST_CASE("constrained four-bar against Simbody") {
   // Closing point off the plane-normal direction: the four-bar stays planar.
   constraints.ball(3, Vec3(lengths[2], 0, 0), 0,
                    Rotation::bodyFixedXYZ(Vec3(0.3, -0.2, 0.1)) * Vec3(2.0, 0, 0));
-  ConstrainedPair pair = constraints.build(spec);
+  ConstrainedPair pair = buildPair(constraints, spec);
   // Assembled, so that the Ball's out-of-plane row is redundant as in use.
   State s = pair.sinew->makeState();
   s.updQ() << 0.9, 0.5, 1.5;
@@ -260,7 +143,7 @@ TEST_CASE("random trees with one constraint of every kind against Simbody") {
     c.prescribed(std::make_shared<Sine>(0.4, 1.7, 0.3, q3 - 0.4 * std::sin(1.7 * t0 + 0.3)),
                  plain[2]);
     c.speed(plain[3], 0, 0.6);
-    ConstrainedPair pair = c.build(spec, axes);
+    ConstrainedPair pair = buildPair(c, spec, axes);
 
     const System& system = *pair.sinew;
     State s = system.makeState();
@@ -309,7 +192,7 @@ TEST_CASE("a wheel rolling on a NoSlip1D against Simbody") {
   spec.bodies = {axle, wheel};
   ConstraintList c;
   c.noSlip(1, Vec3(0, -radius, 0), Vec3(1, 0, 0), 0, 2);
-  ConstrainedPair pair = c.build(spec);
+  ConstrainedPair pair = buildPair(c, spec);
   State s = pair.sinew->makeState();
   s.updQ() << 0.4, 1.1;
   s.updU() << 0.8, 0.0;

@@ -22,8 +22,9 @@ double jacobianConditionInverse(const System& system, const State& s) {
 }  // namespace
 
 TEST_CASE("constrained accelerations match a dense KKT solve on random trees") {
-  // Seeds whose random constraints are independent (others over-constrain a loop).
-  for (unsigned seed : {1u, 2u, 4u, 6u, 8u, 10u}) {
+  // Seeds whose random constraints are independent (others over-constrain a loop;
+  // seed 8 puts a Ball across a Planar joint, whose out-of-plane row is redundant).
+  for (unsigned seed : {1u, 2u, 4u, 6u, 10u, 14u}) {
     CAPTURE(seed);
     const auto system = randomConstrainedSystem(seed);
     State s = system->makeState();

@@ -1,7 +1,9 @@
 // The constraint equations of every kind against finite differences and
 // against each other: verr = d/dt perr, aerr = d/dt verr, G (from the
 // constraints' forces and J^T) = d verr / du, aerr = G udot - b; the O(n)
-// body-motion passes of ConstraintKinematics against the tree's own.
+// body-motion passes of ConstraintKinematics against the tree's own. The Ball
+// (Simbody's form: velocities at the point C of A coincident with b) differs
+// from the plain derivatives off the manifold by w_A x perr and w_A x verr.
 #include <doctest/doctest.h>
 
 #include "tests/engine/constraints/ConstraintTestModels.h"
@@ -19,6 +21,19 @@ State randomState(const System& system, unsigned seed) {
   randomizeState(system, s, seed);
   s.setTime(0.4);
   return s;
+}
+
+// The Ball's w_A x e for its rows of e (3 entries from `row`), else 0: Ball
+// verr = d/dt perr - w_A x perr, aerr = d/dt verr + w_A x verr.
+Vector ballCorrection(const System& system, const State& s, const Vector& e) {
+  const ConstraintSet& cs = system.getConstraints();
+  const int i = cs.findIndex("ball");
+  const int row = cs.getHolonomicRow(s, i);
+  const BodyIndex a = cs.get(i).getConstrainedBodies()[0];
+  const Vec3 w_A = angular(system.getTree().getBodyVelocity(s, a));
+  Vector correction = Vector::Zero(e.size());
+  correction.segment<3>(row) = w_A.cross(Vec3(e.segment<3>(row)));
+  return correction;
 }
 
 // Names each row of the equations for CAPTURE.
@@ -55,7 +70,9 @@ TEST_CASE("velocity errors are the time derivatives of the position errors") {
       system->realize(t, Stage::Position);
       cs.calcPositionErrors(t, sign > 0 ? perrPlus : perrMinus);
     }
-    const Vector fd = (perrPlus - perrMinus) / (2 * h);
+    Vector perr;
+    cs.calcPositionErrors(s, perr);
+    const Vector fd = (perrPlus - perrMinus) / (2 * h) - ballCorrection(*system, s, perr);
     for (int r = 0; r < mp; ++r) {
       CAPTURE(rowOwner(*system, s, r));
       CHECK(std::abs(fd[r] - verr[r]) <= 1e-7 * std::max(1.0, std::abs(verr[r])));
@@ -88,7 +105,9 @@ TEST_CASE("acceleration errors are the time derivatives of the velocity errors")
       system->realize(t, Stage::Velocity);
       cs.calcVelocityErrors(t, sign > 0 ? plus : minus);
     }
-    const Vector fd = (plus - minus) / (2 * h);
+    Vector verr;
+    cs.calcVelocityErrors(s, verr);
+    const Vector fd = (plus - minus) / (2 * h) + ballCorrection(*system, s, verr);
     REQUIRE(fd.size() == aerr.size());
     for (int r = 0; r < aerr.size(); ++r) {
       CAPTURE(r);

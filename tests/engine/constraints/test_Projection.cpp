@@ -1,7 +1,8 @@
 // Projection onto the constraint manifold and assembly: convergence, the
-// minimum-norm correction against a dense pseudo-inverse, the error
-// estimates, quaternions, failure with q restored, assembly from a perturbed
-// guess and its failure message; no allocation while projecting.
+// minimum-norm (q) and least relative (u) corrections against dense
+// pseudo-inverses, the error estimates (trimmed only when projecting), the
+// projection limit, quaternions, failure with q restored, assembly from a
+// perturbed guess and its failure message; no allocation while projecting.
 #include <doctest/doctest.h>
 
 #include "tests/engine/AllocationCounter.h"
@@ -164,21 +165,73 @@ TEST_CASE("projectQ and projectU remove the constraint-normal part of error esti
                        std::invalid_argument);
 }
 
-TEST_CASE("projectU is the minimum-norm velocity correction") {
+TEST_CASE("projectU is the least relative velocity correction (Simbody's weights)") {
+  // du minimizes |D^-1 du| with D = diag(max(|u_i|, 1)): du = D (G D)^+ verr.
   const auto system = randomConstrainedSystem(4);
   State s = system->makeState();
   randomizeState(*system, s, 44);
+  s.updU() *= 3.0;  // some |u_i| > 1, so that the weights matter
   s.setTime(0.3);
   system->realize(s, Stage::Velocity);
   Vector verr;
   system->getConstraints().calcVelocityErrors(s, verr);
   const Matrix G = jacobianFromVelocityErrors(*system, s);
-  const Vector expected = s.getU() - G.completeOrthogonalDecomposition().pseudoInverse() * verr;
+  const Vector d = s.getU().cwiseAbs().cwiseMax(1.0);
+  REQUIRE(d.maxCoeff() > 2.0);
+  const Matrix GD = G * d.asDiagonal();
+  const Vector expected =
+      s.getU() - d.asDiagonal() * (GD.completeOrthogonalDecomposition().pseudoInverse() * verr);
+  const Vector unweighted = s.getU() - G.completeOrthogonalDecomposition().pseudoInverse() * verr;
   const ProjectionResult r = system->projectU(s, 1e-12);
   CHECK(r.converged);
   CHECK(r.changed);
   CHECK((s.getU() - expected).norm() <= 1e-10 * expected.norm());
+  CHECK((unweighted - expected).norm() > 1e-6 * expected.norm());  // the weights did matter
   CHECK(rmsVelocityError(*system, s) <= 1e-12);
+}
+
+TEST_CASE("error estimates are left alone when the state needs no projection") {
+  FourBar bar = makeFourBar();
+  const System& system = *bar.system;
+  State s = system.makeState();
+  setClosed(s, 0.5);
+  s.updU() << 0.3, 0.1, -0.2;
+  REQUIRE(system.projectU(s, 1e-13).converged);
+  Vector eq(3), eu(3);
+  eq << 1e-4, -2e-4, 3e-4;
+  eu << -1e-4, 5e-5, 2e-4;
+  const Vector eq0 = eq, eu0 = eu;
+  const ProjectionResult rq = system.projectQ(s, 1e-10, &eq);
+  const ProjectionResult ru = system.projectU(s, 1e-10, &eu);
+  CHECK((rq.converged && ru.converged));
+  CHECK_FALSE(rq.changed);
+  CHECK_FALSE(ru.changed);
+  CHECK(eq == eq0);
+  CHECK(eu == eu0);
+}
+
+TEST_CASE("a state beyond the projection limit is not projected") {
+  FourBar bar = makeFourBar();
+  const System& system = *bar.system;
+  State s = system.makeState();
+  setClosed(s, 0.5);
+  s.updQ()[1] += 1e-2;  // RMS error ~5e-3
+  const Vector q0 = s.getQ();
+  const double error = rmsPositionError(system, s);
+  const ProjectionResult refused = system.projectQ(s, 1e-6, nullptr, 0.5 * error);
+  CHECK_FALSE(refused.converged);
+  CHECK_FALSE(refused.changed);
+  CHECK(s.getQ() == q0);
+  CHECK(refused.finalError == doctest::Approx(error));
+  const ProjectionResult accepted = system.projectQ(s, 1e-6, nullptr, 2 * error);
+  CHECK(accepted.converged);
+  CHECK(rmsPositionError(system, s) <= 1e-6);
+  s.updU() << 1.0, 0.5, 0.2;  // off the velocity constraints
+  system.realize(s, Stage::Velocity);
+  const Vector u0 = s.getU();
+  const ProjectionResult velocities = system.projectU(s, 1e-6, nullptr, 1e-9);
+  CHECK_FALSE(velocities.converged);
+  CHECK(s.getU() == u0);
 }
 
 TEST_CASE("a projection that cannot converge restores the state and says so") {

@@ -18,7 +18,11 @@ if(NOT bench_sources)
 endif()
 
 add_executable(sinew_bench ${bench_sources})
-target_link_libraries(sinew_bench PRIVATE Sinew::engine benchmark::benchmark_main)
+target_link_libraries(sinew_bench PRIVATE Sinew::engine Sinew::model Sinew::io
+                      benchmark::benchmark_main)
+# The model files that bench_osim.cpp reads.
+target_compile_definitions(sinew_bench PRIVATE
+  SINEW_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 sinew_warnings(sinew_bench)
 
 find_package(Simbody QUIET)

@@ -10,8 +10,6 @@
 
 namespace sinew::cli {
 
-void writeModel(const model::Model& m, const std::string& path, bool overwrite);
-
 void runConvert(const CommandLine& line, std::FILE* out, std::FILE* err) {
   namespace fs = std::filesystem;
   std::error_code ec;

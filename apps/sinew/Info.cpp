@@ -78,7 +78,7 @@ void runInfo(const CommandLine& line, std::FILE* out, std::FILE* /*err*/) {
   std::fprintf(out, "Degrees of freedom: %d (q: %d, u: %d, auxiliary states: %d)\n",
                m.getNumCoordinates(), s.nq(), s.nu(), s.nz());
   std::fprintf(out, "Total mass: %.6g kg\n", totalMass(m));
-  printList("Not simulated yet (later issues)", loaded.pending, out);
+  printList("Not simulated yet (awaiting later issues)", summarizePending(loaded.pending), out);
   printList("Warnings", loaded.warnings, out);
   printList("Model warnings", m.getWarnings(), out);
 }

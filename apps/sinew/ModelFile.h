@@ -8,13 +8,27 @@
 
 namespace sinew::cli {
 
+/// A component the model was loaded without: its type awaits a later issue.
+struct PendingItem {
+  std::string type, name;
+  int line = 0;
+};
+
 struct LoadedModel {
   model::Model model;
-  std::vector<std::string> warnings;  ///< "file:line: message"
-  std::vector<std::string> pending;   ///< "Type 'name' (line N)": not simulated yet
+  std::vector<std::string> warnings;  ///< "file, line N, component: message"
+  std::vector<PendingItem> pending;
 };
+
+/// "Thelen2003Muscle x 2 (first 'biceps', line 120)", one line per type, in
+/// order of first appearance.
+std::vector<std::string> summarizePending(const std::vector<PendingItem>& pending);
 
 /// Reads an .osim file; throws std::runtime_error naming the file and line.
 LoadedModel loadModel(const std::string& path);
+
+/// Writes the model in the current .osim format; refuses an existing file
+/// unless `overwrite`.
+void writeModel(const model::Model& m, const std::string& path, bool overwrite);
 
 }  // namespace sinew::cli

@@ -101,7 +101,7 @@ void runSimulate(const CommandLine& line, std::FILE* out, std::FILE* err) {
                              "' exists; pass --overwrite to replace it, or choose another name");
   LoadedModel loaded = loadModel(line.modelPath);
   model::Model& m = loaded.model;
-  for (const std::string& p : loaded.pending)
+  for (const std::string& p : summarizePending(loaded.pending))
     std::fprintf(err, "sinew: warning: not simulated (awaits a later issue): %s\n", p.c_str());
   const State initial = m.initSystem();  // defaults, assembled onto the constraints
   const System& system = m.getSystem();

@@ -33,11 +33,17 @@ foreach(area IN LISTS SINEW_AREAS)
   endif()
 endforeach()
 
-# The `sinew` command's argument parsing (apps/sinew/CommandLine.h).
+# The `sinew` command: its argument parsing (apps/sinew/CommandLine.h) and the
+# command as a process.
 file(GLOB apps_test_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/apps/*.cpp")
 add_executable(sinew_apps_tests main.cpp ${apps_test_sources})
 target_link_libraries(sinew_apps_tests PRIVATE sinew_cli doctest::doctest)
 sinew_warnings(sinew_apps_tests)
+# test_SinewCommand.cpp runs the command itself on the models of tests/data.
+add_dependencies(sinew_apps_tests sinew)
+target_compile_definitions(sinew_apps_tests PRIVATE
+  SINEW_TEST_DATA_DIR="${SINEW_TEST_DATA_DIR}"
+  SINEW_COMMAND_PATH="$<TARGET_FILE:sinew>")
 doctest_discover_tests(sinew_apps_tests WORKING_DIRECTORY "${PROJECT_BINARY_DIR}")
 
 # Oracle tests against Simbody, when Simbody is installed.

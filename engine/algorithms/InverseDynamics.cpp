@@ -3,18 +3,11 @@
 // transpose of the system Jacobian.
 #include <stdexcept>
 
+#include "engine/state/SizeCheck.h"
 #include "engine/tree/MultibodyTree.h"
 
 namespace sinew {
 namespace {
-
-template <class F>
-void visitNu(const Body& body, F&& f) {
-  std::visit([&](const auto& mob) {
-    using Mob = std::decay_t<decltype(mob)>;
-    f(std::integral_constant<int, Mob::kNu>{});
-  }, body.mobilizer);
-}
 
 // Outward: A = phi^T A_P + H udot (+ a when velocity terms are included).
 template <int N>
@@ -35,11 +28,8 @@ void projectOntoMobilities(int nu, const BodyPositionCache& pc, const SpatialVec
     Eigen::Map<JointVector<N>>(out, nu).noalias() = firstColumns<N>(pc.H_GB, nu).transpose() * F;
 }
 
-void requireSize(const char* caller, const char* what, Eigen::Index got, Eigen::Index expected) {
-  if (got == expected) return;
-  throw std::invalid_argument(std::string(caller) + ": " + what + " has size " +
-                              std::to_string(got) + ", expected " + std::to_string(expected));
-}
+// Every operand is sized by the tree: nu for vectors, one entry per body for forces.
+constexpr const char* kSizeFromTree = "size it from the tree (nu(), getNumBodies())";
 
 }  // namespace
 
@@ -48,10 +38,11 @@ void MultibodyTree::calcResidualForce(const State& s, const Vector& udot,
                                       const std::vector<SpatialVec>& bodyForces_G,
                                       Vector& residual) const {
   s.requireStage(Stage::Velocity, "MultibodyTree::calcResidualForce");
-  requireSize("MultibodyTree::calcResidualForce", "udot", udot.size(), nu_);
-  requireSize("MultibodyTree::calcResidualForce", "mobilityForces", mobilityForces.size(), nu_);
+  requireSize("MultibodyTree::calcResidualForce", "udot", udot.size(), nu_, kSizeFromTree);
+  requireSize("MultibodyTree::calcResidualForce", "mobilityForces", mobilityForces.size(), nu_,
+              kSizeFromTree);
   requireSize("MultibodyTree::calcResidualForce", "bodyForces", bodyForces_G.size(),
-              getNumBodies());
+              getNumBodies(), kSizeFromTree);
   TreeCache& c = updCache(s);
   residual.resize(nu_);
   auto& A = c.scratchMotions;
@@ -59,7 +50,7 @@ void MultibodyTree::calcResidualForce(const State& s, const Vector& udot,
   A[0].setZero();
   for (int b = 1; b < getNumBodies(); ++b) {
     const Body& body = bodies_[b];
-    visitNu(body, [&](auto n) {
+    visitNu(body.mobilizer, [&](auto n) {
       accelerationOutward<decltype(n)::value>(body.nu, c.position[b], A[body.parent],
                                               udot.data() + body.uStart, A[b]);
     });
@@ -68,7 +59,7 @@ void MultibodyTree::calcResidualForce(const State& s, const Vector& udot,
   }
   for (int b = getNumBodies() - 1; b >= 1; --b) {
     const Body& body = bodies_[b];
-    visitNu(body, [&](auto n) {
+    visitNu(body.mobilizer, [&](auto n) {
       projectOntoMobilities<decltype(n)::value>(body.nu, c.position[b], F[b],
                                                 residual.data() + body.uStart);
     });
@@ -79,7 +70,7 @@ void MultibodyTree::calcResidualForce(const State& s, const Vector& udot,
 
 void MultibodyTree::calcMV(const State& s, const Vector& v, Vector& Mv) const {
   s.requireStage(Stage::Position, "MultibodyTree::calcMV");
-  requireSize("MultibodyTree::calcMV", "v", v.size(), nu_);
+  requireSize("MultibodyTree::calcMV", "v", v.size(), nu_, kSizeFromTree);
   TreeCache& c = updCache(s);
   Mv.resize(nu_);
   auto& A = c.scratchMotions;
@@ -87,7 +78,7 @@ void MultibodyTree::calcMV(const State& s, const Vector& v, Vector& Mv) const {
   A[0].setZero();
   for (int b = 1; b < getNumBodies(); ++b) {
     const Body& body = bodies_[b];
-    visitNu(body, [&](auto n) {
+    visitNu(body.mobilizer, [&](auto n) {
       accelerationOutward<decltype(n)::value>(body.nu, c.position[b], A[body.parent],
                                               v.data() + body.uStart, A[b]);
     });
@@ -95,7 +86,7 @@ void MultibodyTree::calcMV(const State& s, const Vector& v, Vector& Mv) const {
   }
   for (int b = getNumBodies() - 1; b >= 1; --b) {
     const Body& body = bodies_[b];
-    visitNu(body, [&](auto n) {
+    visitNu(body.mobilizer, [&](auto n) {
       projectOntoMobilities<decltype(n)::value>(body.nu, c.position[b], F[b],
                                                 Mv.data() + body.uStart);
     });
@@ -108,14 +99,14 @@ void MultibodyTree::multiplyBySystemJacobianTranspose(const State& s,
                                                       Vector& f) const {
   s.requireStage(Stage::Position, "MultibodyTree::multiplyBySystemJacobianTranspose");
   requireSize("MultibodyTree::multiplyBySystemJacobianTranspose", "F_G", F_G.size(),
-              getNumBodies());
+              getNumBodies(), kSizeFromTree);
   TreeCache& c = updCache(s);
   f.resize(nu_);
   auto& F = c.scratchForces;
   for (int b = 0; b < getNumBodies(); ++b) F[b] = F_G[b];
   for (int b = getNumBodies() - 1; b >= 1; --b) {
     const Body& body = bodies_[b];
-    visitNu(body, [&](auto n) {
+    visitNu(body.mobilizer, [&](auto n) {
       projectOntoMobilities<decltype(n)::value>(body.nu, c.position[b], F[b],
                                                 f.data() + body.uStart);
     });

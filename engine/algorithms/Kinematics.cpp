@@ -41,8 +41,29 @@ void calcH_FM_InG(const Mob& mob, const double* q, const Mat33& R_GF,
   }
 }
 
+// Kinds whose Mo stays at Fo and whose H has no linear part at Mo: with Bo at
+// Mo (X_BM identity) the body turns about its own origin, so v_FM = 0 and
+// p_PoMo = p_PoBo, which the velocity pass uses to skip their terms.
+template <class Mob>
+inline constexpr bool kTurnsAboutMo =
+    std::is_same_v<Mob, PinMobilizer> || std::is_same_v<Mob, UniversalMobilizer> ||
+    std::is_same_v<Mob, GimbalMobilizer> || std::is_same_v<Mob, BallMobilizer> ||
+    std::is_same_v<Mob, BallEulerMobilizer>;
+
+// The body's rotational inertia about Bo re-expressed in G, R_GB I_Bo_B R_GB^T:
+// 39 flops instead of 75 when I_Bo_B is diagonal (rods, boxes, bodies whose
+// mass center lies on a principal axis).
+void rotateInertiaToGround(const Body& body, const Mat33& R_GB, Mat33& I_Bo_G) {
+  if (body.I_Bo_BIsDiagonal)
+    rotateDiagonal(R_GB, body.I_Bo_B.moments(), I_Bo_G);
+  else
+    rotateSymmetric(R_GB, body.I_Bo_B.matrix(), I_Bo_G);
+}
+
 // Inputs: the body's q, its parent's pose. Outputs: X_GB, the shift vectors,
 // H_GB (the mobility velocities about Bo in G) and the spatial inertia in G.
+// X_GF = X_GP X_PF is composed only as far as X_PF needs (identity, a pure
+// translation, or general).
 template <class Mob>
 void positionKernel(const Mob& mob, const Body& body, bool X_PFIsTranslation, const double* q,
                     const BodyPositionCache& parent, BodyPositionCache& out) {
@@ -51,30 +72,38 @@ void positionKernel(const Mob& mob, const Body& body, bool X_PFIsTranslation, co
   const Transform X_GF = body.X_PFIsIdentity ? X_GP
                          : X_PFIsTranslation ? Transform(X_GP.R(), X_GP * body.X_PF.p())
                                              : X_GP * body.X_PF;
-  const Transform X_GM = calcX_GM(mob, X_GF, qb);
-  out.X_GB = body.X_BMIsIdentity ? X_GM : X_GM * body.X_MB;
   out.R_GF = X_GF.R().matrix();
-  out.p_MoBo_G = out.X_GB.p() - X_GM.p();
-  out.p_PoMo_G = X_GM.p() - X_GP.p();
-  out.p_PoBo_G = out.X_GB.p() - X_GP.p();
+  if (body.X_BMIsIdentity) {
+    out.X_GB = calcX_GM(mob, X_GF, qb);
+    out.p_PoBo_G = out.X_GB.p() - X_GP.p();
+    out.p_PoMo_G = out.p_PoBo_G;
+    out.p_MoBo_G.setZero();
+  } else {
+    const Transform X_GM = calcX_GM(mob, X_GF, qb);
+    out.X_GB = X_GM * body.X_MB;
+    out.p_MoBo_G = out.X_GB.p() - X_GM.p();
+    out.p_PoMo_G = X_GM.p() - X_GP.p();
+    out.p_PoBo_G = out.X_GB.p() - X_GP.p();
+  }
 
   constexpr int N = Mob::kNu;
   if constexpr (N != 0) {
     const int nu = mob.nu();
-    JointMatrix<N> H(6, nu);
-    calcH_FM_InG(mob, qb, out.R_GF, H);
-    if (!body.X_BMIsIdentity)
+    auto H = firstColumns<N>(out.H_GB, nu);
+    JointMatrix<N> H_G(6, nu);
+    calcH_FM_InG(mob, qb, out.R_GF, H_G);
+    H = H_G;
+    if (!body.X_BMIsIdentity)  // the linear parts move from Mo to Bo
       for (int j = 0; j < nu; ++j) {
         const Vec3 w_j = H.col(j).template head<3>();
         H.col(j).template tail<3>() += w_j.cross(out.p_MoBo_G);
       }
-    firstColumns<N>(out.H_GB, nu) = H;
   }
 
   const Mat33& R_GB = out.X_GB.R().matrix();
   out.M_Bo_G.mass = body.massProperties.mass;
   out.M_Bo_G.c = mul(R_GB, body.massProperties.p_BBc);
-  rotateSymmetric(R_GB, body.I_Bo_B.matrix(), out.M_Bo_G.I_O);
+  rotateInertiaToGround(body, R_GB, out.M_Bo_G.I_O);
 }
 
 // Inputs: q, u, this body's position cache, the parent's velocity.
@@ -99,18 +128,26 @@ void velocityKernel(const Mob& mob, const Body& body, const double* q, const dou
   }
   const Vec3 w_P = parent.V_GB.head<3>();
   const Vec3 w_B = w_P + w_FM;
+  const Vec3 w_PxP = w_P.cross(pc.p_PoBo_G);
   out.V_GB.head<3>() = w_B;
-  out.V_GB.tail<3>() = parent.V_GB.tail<3>() + w_P.cross(pc.p_PoBo_G) + v_rel;
-
-  const Vec3 v_FM = body.X_BMIsIdentity ? v_rel : Vec3(v_rel - w_FM.cross(pc.p_MoBo_G));
+  out.V_GB.tail<3>() = parent.V_GB.tail<3>() + w_PxP + v_rel;
   out.V_FM_G.head<3>() = w_FM;
-  out.V_FM_G.tail<3>() = v_FM;
+
   Vec3 alphaBias = w_P.cross(w_FM);
-  Vec3 linearBias = w_P.cross(w_P.cross(pc.p_PoMo_G) + 2.0 * v_FM);
+  Vec3 linearBias;
+  if (kTurnsAboutMo<Mob> && body.X_BMIsIdentity) {
+    // v_FM = 0 and p_PoMo = p_PoBo: the linear bias is w_P x (w_P x p_PoBo).
+    out.V_FM_G.tail<3>().setZero();
+    linearBias = w_P.cross(w_PxP);
+  } else {
+    const Vec3 v_FM = body.X_BMIsIdentity ? v_rel : Vec3(v_rel - w_FM.cross(pc.p_MoBo_G));
+    out.V_FM_G.tail<3>() = v_FM;
+    linearBias = w_P.cross(w_P.cross(pc.p_PoMo_G) + 2.0 * v_FM);
+  }
   if constexpr (!kHasConstantH<Mob>) {
     const SpatialVec HDotU_F = mob.calcHDotU_FM(q + body.qStart, u + body.uStart);
-    alphaBias += pc.R_GF * HDotU_F.head<3>();
-    linearBias += pc.R_GF * HDotU_F.tail<3>();
+    alphaBias += mul(pc.R_GF, HDotU_F.head<3>());
+    linearBias += mul(pc.R_GF, HDotU_F.tail<3>());
   }
   if (!body.X_BMIsIdentity)
     linearBias += alphaBias.cross(pc.p_MoBo_G) + w_B.cross(w_B.cross(pc.p_MoBo_G));
@@ -129,13 +166,10 @@ void MultibodyTree::realizePosition(const State& s) const {
   TreeCache& c = updCache(s);
   const double* q = s.getQ().data();
   c.position[0] = BodyPositionCache{};
-  for (int b = 1; b < getNumBodies(); ++b) {
+  forEachBodyBaseToTip([&](const auto& mob, int b) {
     const Body& body = bodies_[b];
-    std::visit([&](const auto& mob) {
-      positionKernel(mob, body, X_PFIsTranslation_[b], q, c.position[body.parent],
-                     c.position[b]);
-    }, body.mobilizer);
-  }
+    positionKernel(mob, body, X_PFIsTranslation_[b], q, c.position[body.parent], c.position[b]);
+  });
 }
 
 void MultibodyTree::realizeVelocity(const State& s) const {
@@ -143,12 +177,10 @@ void MultibodyTree::realizeVelocity(const State& s) const {
   const double* q = s.getQ().data();
   const double* u = s.getU().data();
   c.velocity[0] = BodyVelocityCache{};
-  for (int b = 1; b < getNumBodies(); ++b) {
+  forEachBodyBaseToTip([&](const auto& mob, int b) {
     const Body& body = bodies_[b];
-    std::visit([&](const auto& mob) {
-      velocityKernel(mob, body, q, u, c.position[b], c.velocity[body.parent], c.velocity[b]);
-    }, body.mobilizer);
-  }
+    velocityKernel(mob, body, q, u, c.position[b], c.velocity[body.parent], c.velocity[b]);
+  });
 }
 
 void MultibodyTree::calcQDot(const State& s, const Vector& u, Vector& qdot) const {

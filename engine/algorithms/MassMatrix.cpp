@@ -17,11 +17,10 @@ const Matrix& MultibodyTree::getMassMatrix(const State& s) const {
 
 void MultibodyTree::calcM(const State& s, Matrix& M) const {
   s.requireStage(Stage::Position, "MultibodyTree::calcM");
-  const TreeCache& c = getCache(s);
+  TreeCache& c = updCache(s);
   M.setZero(nu_, nu_);
-  std::vector<ArticulatedInertia> composite(bodies_.size());
-  for (int b = 0; b < getNumBodies(); ++b)
-    composite[b] = ArticulatedInertia::fromSpatialInertia(c.position[b].M_Bo_G);
+  auto& composite = c.scratchInertias;  // sized once, so calcM allocates nothing
+  for (int b = 0; b < getNumBodies(); ++b) composite[b].assign(c.position[b].M_Bo_G);
   for (int b = getNumBodies() - 1; b >= 1; --b) {
     composite[b].addShiftedTo(composite[bodies_[b].parent], c.position[b].p_PoBo_G);
   }

@@ -70,6 +70,9 @@ class ConstraintSet {
   static constexpr int kMaxVelocityProjectionIterations = 7;
   static constexpr int kMaxAssemblyIterations = 50;
   static constexpr int kMaxRefinementIterations = 20;
+  /// Size of the one step assembly takes off a guess where Newton stalls at once
+  /// (a vanishing constraint gradient, as a distance constraint at zero distance).
+  static constexpr double kAssemblyNudge = 1e-4;
 
   // Building (System) -------------------------------------------------------------
   void add(std::unique_ptr<Constraint> constraint);

@@ -280,6 +280,7 @@ void ConstraintSet::assemble(State& s, double tolerance) const {
   double error = positionErrorNorm(s);
   ws.qSaved = s.getQ();
   int iterations = 0;
+  bool nudged = false;
   // Damped Newton: the minimum-norm step, halved until the error decreases.
   while (mp > 0 && error > tolerance && iterations < kMaxAssemblyIterations) {
     ++iterations;
@@ -296,6 +297,19 @@ void ConstraintSet::assemble(State& s, double tolerance) const {
       system.realize(s, Stage::Position);
       trial = positionErrorNorm(s);
       decreased = std::isfinite(trial) && trial < error;
+    }
+    if (!decreased && !nudged) {
+      // Stalled at the first try: the guess may sit where a constraint's gradient
+      // vanishes (a distance constraint at zero distance). Step off it once, by a
+      // small deterministic displacement, and go on from there.
+      nudged = true;
+      Vector& q = s.updQ();
+      q = ws.qWork;
+      for (int i = 0; i < q.size(); ++i) q[i] += kAssemblyNudge * (i % 2 == 0 ? 1.0 : -1.0) * (1 + 0.1 * i);
+      tree.normalizeQ(q);
+      system.realize(s, Stage::Position);
+      error = positionErrorNorm(s);
+      continue;
     }
     if (!decreased) {  // stalled: keep the best point
       s.updQ() = ws.qWork;

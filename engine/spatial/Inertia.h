@@ -3,6 +3,7 @@
 #include <string>
 
 #include "engine/spatial/Rotation.h"
+#include "engine/spatial/SmallKernels.h"
 
 namespace sinew {
 
@@ -87,6 +88,8 @@ struct ArticulatedInertia {
   Mat33 C = Mat33::Zero();
 
   static ArticulatedInertia fromSpatialInertia(const SpatialInertia& M);
+  /// *this = M, in place (the inward passes start every body from its own M).
+  void assign(const SpatialInertia& M);
   SpatialMat toMatrix() const;
   SpatialVec operator*(const SpatialVec& V) const {
     const Vec3 w = V.head<3>(), v = V.tail<3>();
@@ -101,14 +104,22 @@ struct ArticulatedInertia {
 
 inline ArticulatedInertia ArticulatedInertia::fromSpatialInertia(const SpatialInertia& M) {
   ArticulatedInertia P;
-  P.A = M.I_O;
-  const Vec3 mc = M.mass * M.c;
-  P.B << 0, -mc.z(), mc.y(), mc.z(), 0, -mc.x(), -mc.y(), mc.x(), 0;
-  P.C = Mat33::Identity() * M.mass;
+  P.assign(M);
   return P;
 }
 
-inline void ArticulatedInertia::addShiftedTo(ArticulatedInertia& parent, const Vec3& p) const {
+SINEW_ALWAYS_INLINE void ArticulatedInertia::assign(const SpatialInertia& M) {
+  A = M.I_O;
+  const Vec3 mc = M.mass * M.c;
+  const double m = M.mass;
+  B(0, 0) = 0, B(0, 1) = -mc.z(), B(0, 2) = mc.y();
+  B(1, 0) = mc.z(), B(1, 1) = 0, B(1, 2) = -mc.x();
+  B(2, 0) = -mc.y(), B(2, 1) = mc.x(), B(2, 2) = 0;
+  setSymmetric(m, 0, 0, m, 0, m, C);
+}
+
+SINEW_ALWAYS_INLINE void ArticulatedInertia::addShiftedTo(ArticulatedInertia& parent,
+                                                       const Vec3& p) const {
   // Reads: this P = [A B; B^T C] (A, C symmetric; only their upper triangles are
   // read) and p = p_PoBo. Writes: parent += phi(p) P phi(p)^T, i.e.
   //   A' = A + px B^T - B px - px C px,  B' = B + px C,  C' = C  (see shiftedToParent).

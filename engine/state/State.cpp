@@ -1,18 +1,14 @@
 #include "engine/state/State.h"
 
+#include "engine/state/SizeCheck.h"
+
 #include <sstream>
 #include <stdexcept>
 
 namespace sinew {
 namespace {
 
-void requireSize(const char* caller, const char* what, Eigen::Index got, Eigen::Index expected) {
-  if (got == expected) return;
-  std::ostringstream out;
-  out << caller << ": " << what << " has the wrong size; got " << got << ", expected "
-      << expected << "; size it from the State (nq(), nu(), nz())";
-  throw std::invalid_argument(out.str());
-}
+constexpr const char* kSizeFromState = "size it from the State (nq(), nu(), nz())";
 
 void requireIndex(const char* caller, int i, size_t size) {
   if (i >= 0 && static_cast<size_t>(i) < size) return;
@@ -22,6 +18,14 @@ void requireIndex(const char* caller, int i, size_t size) {
 }
 
 }  // namespace
+
+void throwWrongSize(const char* caller, const char* what, Eigen::Index got, Eigen::Index expected,
+                    const char* hint) {
+  std::ostringstream out;
+  out << caller << ": " << what << " has the wrong size; got " << got << ", expected "
+      << expected << "; " << hint;
+  throw std::invalid_argument(out.str());
+}
 
 int StateLayout::addZ(const std::string& name, double defaultValue) {
   zNames.push_back(name);
@@ -92,19 +96,19 @@ void State::setTime(double t) {
 }
 
 void State::setQ(const Vector& q) {
-  requireSize("State::setQ", "q", q.size(), q_.size());
+  requireSize("State::setQ", "q", q.size(), q_.size(), kSizeFromState);
   q_ = q;
   backUpTo(Stage::Time);
 }
 
 void State::setU(const Vector& u) {
-  requireSize("State::setU", "u", u.size(), u_.size());
+  requireSize("State::setU", "u", u.size(), u_.size(), kSizeFromState);
   u_ = u;
   backUpTo(Stage::Position);
 }
 
 void State::setZ(const Vector& z) {
-  requireSize("State::setZ", "z", z.size(), z_.size());
+  requireSize("State::setZ", "z", z.size(), z_.size(), kSizeFromState);
   z_ = z;
   backUpTo(Stage::Velocity);
 }

@@ -92,7 +92,8 @@ class System {
   static constexpr double kNoProjectionLimit = std::numeric_limits<double>::infinity();
   /// Brings s's q (a guess) onto the position constraints (RMS error <=
   /// tolerance) with the smallest change (damped minimum-norm Newton, at most 50
-  /// iterations, then Gauss-Newton toward the nearest assembled q), then
+  /// iterations, stepping once off a guess where it stalls at the start, then
+  /// Gauss-Newton toward the nearest assembled q), then
   /// projects u. Throws std::runtime_error naming the constraint with the
   /// largest residual when it cannot (q is then restored).
   void assemble(State& s, double tolerance = 1e-10) const;

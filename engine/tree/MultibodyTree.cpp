@@ -57,6 +57,7 @@ BodyIndex MultibodyTree::addBody(const std::string& name, BodyIndex parent,
   body.X_BMIsIdentity = isIdentity(X_BM);
   body.massProperties = massProperties;
   body.I_Bo_B = massProperties.inertiaAboutOrigin();
+  body.I_Bo_BIsDiagonal = body.I_Bo_B.products().isZero(0.0);
   body.nq = mobilizerNq(mobilizer);
   body.nu = mobilizerNu(mobilizer);
   const BodyIndex index(getNumBodies());
@@ -80,6 +81,12 @@ void MultibodyTree::finalize(StateLayout& layout) {
     nq_ += b.nq;
     nu_ += b.nu;
   }
+  kindRuns_.clear();
+  for (int b = 1; b < getNumBodies(); ++b) {
+    if (kindRuns_.empty() || bodies_[b].mobilizer.index() != bodies_[b - 1].mobilizer.index())
+      kindRuns_.push_back({b, b});
+    kindRuns_.back().end = b + 1;
+  }
   layout.nq += nq_;
   layout.nu += nu_;
   const size_t n = bodies_.size();
@@ -89,6 +96,7 @@ void MultibodyTree::finalize(StateLayout& layout) {
   cache.acceleration.resize(n);
   cache.scratchForces.resize(n);
   cache.scratchMotions.resize(n);
+  cache.scratchInertias.resize(n);
   cache.epsilon = Vector::Zero(nu_);
   cacheIndex_ = layout.addCacheEntry("tree", Stage::Position, std::move(cache));
   ArticulatedInertiaCache articulated;

@@ -34,6 +34,7 @@ struct Body {
   bool X_BMIsIdentity = false;
   MassProperties massProperties;
   Inertia I_Bo_B;            ///< rotational inertia about Bo, in B
+  bool I_Bo_BIsDiagonal = false;  ///< lets the position pass rotate 3 moments, not 6 entries
   int qStart = 0, nq = 0, uStart = 0, nu = 0;
   std::vector<BodyIndex> children;
 };
@@ -132,6 +133,19 @@ class MultibodyTree {
 
  private:
   void requireFinalized(const char* caller) const;
+  /// Calls f(mob, b) for every body b but Ground, base to tip (or tip to base),
+  /// with `mob` its mobilizer as its own kind: the kind is dispatched once per
+  /// run of consecutive bodies of one kind, not once per body.
+  template <class F>
+  void forEachBodyBaseToTip(F&& f) const;
+  template <class F>
+  void forEachBodyTipToBase(F&& f) const;
+
+  /// Set by finalize(): bodies [first, end) share one mobilizer kind.
+  struct KindRun {
+    int first = 0, end = 0;
+  };
+  std::vector<KindRun> kindRuns_;
 
   std::vector<Body> bodies_;
   /// Per body, set by finalize(): X_PF is a pure translation, so R_GF = R_GP.
@@ -144,5 +158,24 @@ class MultibodyTree {
   CacheIndex<ArticulatedInertiaCache> articulatedIndex_;
   CacheIndex<MassMatrixCache> massMatrixIndex_;
 };
+
+template <class F>
+void MultibodyTree::forEachBodyBaseToTip(F&& f) const {
+  for (const KindRun& run : kindRuns_)
+    std::visit([&](const auto& firstOfRun) {
+      using Mob = std::decay_t<decltype(firstOfRun)>;
+      for (int b = run.first; b < run.end; ++b) f(*std::get_if<Mob>(&bodies_[b].mobilizer), b);
+    }, bodies_[run.first].mobilizer);
+}
+
+template <class F>
+void MultibodyTree::forEachBodyTipToBase(F&& f) const {
+  for (auto run = kindRuns_.rbegin(); run != kindRuns_.rend(); ++run)
+    std::visit([&](const auto& firstOfRun) {
+      using Mob = std::decay_t<decltype(firstOfRun)>;
+      for (int b = run->end - 1; b >= run->first; --b)
+        f(*std::get_if<Mob>(&bodies_[b].mobilizer), b);
+    }, bodies_[run->first].mobilizer);
+}
 
 }  // namespace sinew

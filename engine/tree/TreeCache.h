@@ -36,8 +36,7 @@ struct BodyArticulatedCache {
 
 struct BodyAccelerationCache {
   SpatialVec A_GB = SpatialVec::Zero();
-  SpatialVec z = SpatialVec::Zero();      ///< articulated bias force at Bo
-  SpatialVec zPlus = SpatialVec::Zero();  ///< z seen through the mobilizer
+  SpatialVec zPlus = SpatialVec::Zero();  ///< bias force z at Bo, seen through the mobilizer
 };
 
 struct TreeCache {
@@ -47,6 +46,7 @@ struct TreeCache {
   std::vector<BodyAccelerationCache> acceleration;
   std::vector<SpatialVec> scratchForces;   ///< per-body workspace for the operators
   std::vector<SpatialVec> scratchMotions;
+  std::vector<ArticulatedInertia> scratchInertias;  ///< composite inertias for calcM
   Vector epsilon;                          ///< per-mobility workspace (size nu)
 };
 

@@ -75,10 +75,6 @@ bool close(double a, double b) { return std::abs(a - b) <= 1e-12 * std::max(1.0,
 const std::map<std::string, std::string> kNotBuildableYet = {
     {"opensim-core/OpenSim/Simulation/SimbodyEngine/Test/double_pendulum_testReverse.osim",
      "reversed joints are not supported yet"},
-    // Its defaults put the block on the ground point of its ConstantDistanceConstraint:
-    // distance 0, where the constraint's gradient vanishes.
-    {"opensim-core/OpenSim/Examples/ExampleMain/OutputReference/tugOfWar_model.osim",
-     "cannot assemble"},
 };
 
 TEST_CASE("ModelLibrary: every model file loads with the masses, mass centers and coordinates the file gives") {

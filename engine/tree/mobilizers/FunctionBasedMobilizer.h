@@ -74,6 +74,15 @@ class FunctionBasedMobilizer {
 
   /// The axis directions in F after normalization (0..2 rotations, 3..5 translations).
   const Vec3& axisDirection(int axis) const { return axes_[axis].direction; }
+  /// Axis `axis` as given (direction normalized), e.g. to rebuild the mobilizer elsewhere.
+  FunctionBasedAxis getAxis(int axis) const {
+    const AxisData& a = axes_.at(static_cast<std::size_t>(axis));
+    FunctionBasedAxis given;
+    given.function = a.function;
+    given.coordinates.assign(a.coordinates.begin(), a.coordinates.begin() + a.numArguments);
+    given.axis = a.direction;
+    return given;
+  }
 
  private:
   // One axis, flattened so that evaluation needs no heap: the argument indices live

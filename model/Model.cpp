@@ -143,6 +143,22 @@ const T& pickNamed(const Model& model, const std::vector<const T*>& items, std::
              "s: " + (known.empty() ? "none" : known));
 }
 
+/// A mobility moves only massless, inertia-free bodies when its body and every
+/// body beyond it have neither: its acceleration would be 0/0. Returns the first
+/// such body (tree order), or kGround when there is none.
+BodyIndex findMobilityWithoutInertia(const MultibodyTree& tree) {
+  std::vector<bool> hasInertia(static_cast<size_t>(tree.getNumBodies()), false);
+  for (int b = tree.getNumBodies() - 1; b > 0; --b) {
+    const sinew::Body& body = tree.getBody(BodyIndex(b));
+    const bool own = body.massProperties.mass > 0 || body.massProperties.I_Bc_B.matrix().norm() > 0;
+    hasInertia[size_t(b)] = hasInertia[size_t(b)] || own;
+    if (hasInertia[size_t(b)]) hasInertia[size_t(int(body.parent))] = true;
+  }
+  for (int b = 1; b < tree.getNumBodies(); ++b)
+    if (tree.getBody(BodyIndex(b)).nu > 0 && !hasInertia[size_t(b)]) return BodyIndex(b);
+  return kGround;
+}
+
 }  // namespace
 
 int Model::getNumBodies() const { return static_cast<int>(collect<Body>(bodySet_, "Body").size()); }
@@ -414,6 +430,11 @@ State Model::initSystem() {
   } catch (const std::invalid_argument& e) {
     fail(std::string("building the system: ") + e.what());
   }
+  if (const BodyIndex b = findMobilityWithoutInertia(system->getTree()); b != kGround)
+    fail("Body '" + system->getTree().getBody(b).name +
+         "' and every body beyond it have zero mass and zero inertia, so its joint's "
+         "coordinates have no inertia (their accelerations would be undefined); give one of "
+         "those bodies a mass or an inertia, or weld it");
 
   // Bind the components to this build.
   if (build_.value) {

@@ -192,3 +192,20 @@ TEST_CASE("Validation: tolerated inertia problems become warnings, as in OpenSim
   CHECK(c.getCoordinate("theta").getValue(s) == 0.5);
   CHECK(c.getWarnings().size() == 1);
 }
+
+TEST_CASE("Validation: a joint that moves only massless bodies is refused, a massless link is not") {
+  Model m = pendulum();
+  m.updBody("bob").setMass(0.0);
+  m.updBody("bob").setInertia(sinew::Inertia(0, 0, 0));
+  CHECK_THROWS_WITH(m.initSystem(), doctest::Contains("Body 'bob' and every body beyond it have zero mass and zero inertia"));
+
+  // A massless body carrying a massive one is fine (OpenSim's models have such links).
+  Model chain = pendulum();
+  chain.updBody("bob").setMass(0.0);
+  chain.updBody("bob").setInertia(sinew::Inertia(0, 0, 0));
+  chain.addBody(unitBody("tip"));
+  chain.addJoint(std::make_unique<PinJoint>("pin2", "/bodyset/bob", "/bodyset/tip"));
+  sinew::State s = chain.initSystem();
+  chain.getSystem().realize(s, sinew::Stage::Acceleration);
+  CHECK(s.getUDot().allFinite());
+}

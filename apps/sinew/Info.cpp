@@ -69,7 +69,7 @@ void runInfo(const CommandLine& line, std::FILE* out, std::FILE* /*err*/) {
   LoadedModel loaded = loadModel(line.modelPath);
   model::Model& m = loaded.model;
   // Building checks the model (sockets, joint graph, masses) and gives the counts.
-  const State s = m.initSystem();
+  const State s = initModel(loaded, line.modelPath);
   std::fprintf(out, "Model: %s (%s)\n", m.getName().c_str(), line.modelPath.c_str());
   printBodies(m, out);
   printJoints(m, out);

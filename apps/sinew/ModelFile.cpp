@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <stdexcept>
 
 #include "io/osim/OsimReader.h"
 #include "io/osim/OsimWriter.h"
@@ -37,6 +38,14 @@ std::vector<std::string> summarizePending(const std::vector<PendingItem>& pendin
     lines.push_back(types[i] + " x " + std::to_string(counts[i]) + " (first '" + first[i]->name +
                     "', line " + std::to_string(first[i]->line) + ")");
   return lines;
+}
+
+State initModel(LoadedModel& loaded, const std::string& path) {
+  try {
+    return loaded.model.initSystem();
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
 }
 
 void writeModel(const model::Model& m, const std::string& path, bool overwrite) {

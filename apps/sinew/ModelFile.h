@@ -27,6 +27,10 @@ std::vector<std::string> summarizePending(const std::vector<PendingItem>& pendin
 /// Reads an .osim file; throws std::runtime_error naming the file and line.
 LoadedModel loadModel(const std::string& path);
 
+/// Model::initSystem(), with the file named in any error it throws (the model
+/// layer knows components, not files).
+State initModel(LoadedModel& loaded, const std::string& path);
+
 /// Writes the model in the current .osim format; refuses an existing file
 /// unless `overwrite`.
 void writeModel(const model::Model& m, const std::string& path, bool overwrite);

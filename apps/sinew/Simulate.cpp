@@ -103,7 +103,7 @@ void runSimulate(const CommandLine& line, std::FILE* out, std::FILE* err) {
   model::Model& m = loaded.model;
   for (const std::string& p : summarizePending(loaded.pending))
     std::fprintf(err, "sinew: warning: not simulated (awaits a later issue): %s\n", p.c_str());
-  const State initial = m.initSystem();  // defaults, assembled onto the constraints
+  const State initial = initModel(loaded, line.modelPath);  // defaults, assembled
   const System& system = m.getSystem();
 
   std::unique_ptr<Integrator> integrator = makeIntegrator(system, o);

@@ -1,0 +1,120 @@
+#include "muscle/GeometryPath.h"
+
+#include <sstream>
+#include <stdexcept>
+
+#include "engine/state/SizeCheck.h"
+
+namespace sinew {
+
+GeometryPath::GeometryPath(const MultibodyTree& tree, std::vector<PathPoint> points,
+                           std::string name)
+    : name_(std::move(name)), points_(std::move(points)) {
+  for (const PathPoint& point : points_) {
+    try {
+      point.requireWithin(tree);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("GeometryPath '" + name_ + "': " + e.what());
+    }
+  }
+}
+
+PathWorkspace GeometryPath::makeWorkspace(const MultibodyTree& tree) const {
+  PathWorkspace ws;
+  ws.active.assign(points_.size(), -1);
+  ws.p_GS.assign(points_.size(), Vec3::Zero());
+  ws.v_GS.assign(points_.size(), Vec3::Zero());
+  ws.bodyForces_G.assign(tree.getNumBodies(), SpatialVec::Zero());
+  ws.mobilityForces = Vector::Zero(tree.nu());
+  ws.generalizedForces = Vector::Zero(tree.nu());
+  return ws;
+}
+
+void GeometryPath::findActivePoints(const MultibodyTree& tree, const State& s,
+                                    PathWorkspace& ws) const {
+  s.requireStage(Stage::Position, "GeometryPath::findActivePoints");
+  requireSize("GeometryPath::findActivePoints", "workspace", ws.active.size(), points_.size(),
+              "make the workspace with this path's makeWorkspace()");
+  ws.numActive = 0;
+  for (int i = 0; i < getNumPoints(); ++i) {
+    const PathPoint& point = points_[i];
+    if (!point.isActive(s)) continue;
+    ws.active[ws.numActive] = i;
+    ws.p_GS[ws.numActive] =
+        tree.findStationLocationInGround(s, point.getBody(), point.calcLocationInBody(s));
+    ++ws.numActive;
+  }
+}
+
+void GeometryPath::requireTwoActive(const PathWorkspace& ws) const {
+  if (ws.numActive >= 2) return;
+  std::ostringstream out;
+  out << "GeometryPath '" << name_ << "': a path needs at least two active points; got "
+      << ws.numActive << " of " << getNumPoints() << "; check the ConditionalPathPoint ranges";
+  throw std::runtime_error(out.str());
+}
+
+double GeometryPath::calcLength(const MultibodyTree& tree, const State& s,
+                                PathWorkspace& ws) const {
+  findActivePoints(tree, s, ws);
+  requireTwoActive(ws);
+  double length = 0;
+  for (int j = 1; j < ws.numActive; ++j) length += (ws.p_GS[j] - ws.p_GS[j - 1]).norm();
+  return length;
+}
+
+double GeometryPath::calcLengtheningSpeed(const MultibodyTree& tree, const State& s,
+                                          PathWorkspace& ws) const {
+  s.requireStage(Stage::Velocity, "GeometryPath::calcLengtheningSpeed");
+  findActivePoints(tree, s, ws);
+  requireTwoActive(ws);
+  // v_GS = station velocity + R_GB dp_BS/dt (the point moving in its body).
+  for (int j = 0; j < ws.numActive; ++j) {
+    const PathPoint& point = points_[ws.active[j]];
+    const Vec3 p_BS = point.calcLocationInBody(s);
+    ws.v_GS[j] = tree.findStationVelocityInGround(s, point.getBody(), p_BS) +
+                 tree.expressVectorInGround(s, point.getBody(), point.calcVelocityInBody(s));
+  }
+  double speed = 0;
+  for (int j = 1; j < ws.numActive; ++j) {
+    const Vec3 d = ws.p_GS[j] - ws.p_GS[j - 1];
+    const double length = d.norm();
+    if (length > 0) speed += d.dot(ws.v_GS[j] - ws.v_GS[j - 1]) / length;
+  }
+  return speed;
+}
+
+void GeometryPath::addInTension(const MultibodyTree& tree, const State& s, double tension,
+                                PathWorkspace& ws, ForceAccumulator& forces) const {
+  findActivePoints(tree, s, ws);
+  requireTwoActive(ws);
+  for (int j = 1; j < ws.numActive; ++j) {
+    const Vec3 d = ws.p_GS[j] - ws.p_GS[j - 1];
+    const double length = d.norm();
+    if (length == 0) continue;  // coincident points: no direction, no force
+    const Vec3 f_G = tension * d / length;  // on the first end, toward the second
+    const PathPoint& first = points_[ws.active[j - 1]];
+    const PathPoint& second = points_[ws.active[j]];
+    tree.addInStationForce(s, first.getBody(), first.calcLocationInBody(s), f_G,
+                           forces.bodyForces_G);
+    tree.addInStationForce(s, second.getBody(), second.calcLocationInBody(s), -f_G,
+                           forces.bodyForces_G);
+    first.addInMovingPointForces(tree, s, f_G, forces.mobilityForces);
+    second.addInMovingPointForces(tree, s, -f_G, forces.mobilityForces);
+  }
+}
+
+const Vector& GeometryPath::calcMomentArms(const MultibodyTree& tree, const State& s,
+                                           PathWorkspace& ws) const {
+  requireSize("GeometryPath::calcMomentArms", "workspace body forces", ws.bodyForces_G.size(),
+              tree.getNumBodies(), "make the workspace with this path's makeWorkspace()");
+  for (SpatialVec& F : ws.bodyForces_G) F.setZero();
+  ws.mobilityForces.setZero();
+  ForceAccumulator unitForces{ws.bodyForces_G, ws.mobilityForces};
+  addInTension(tree, s, 1.0, ws, unitForces);
+  tree.multiplyBySystemJacobianTranspose(s, ws.bodyForces_G, ws.generalizedForces);
+  ws.generalizedForces += ws.mobilityForces;
+  return ws.generalizedForces;
+}
+
+}  // namespace sinew

@@ -102,7 +102,8 @@ void ModelChecker::collect() {
 
 void ModelChecker::checkBodies() {
   for (const XmlElement& b : objectsOf(model_, "BodySet")) {
-    const ValueSource source{file_, describe(b)};
+    const std::string owner = describe(b);  // ValueSource holds views: keep it alive
+    const ValueSource source{file_, owner};
     const XmlElement* massElement = b.child("mass");
     if (!massElement)
       throw OsimError(file_, b.line, describe(b), "the body has no <mass>",

@@ -38,6 +38,7 @@ void forEachToken(std::string_view text, F&& f) {
 std::vector<std::string> splitTokens(std::string_view text);
 
 /// Where a value came from, for messages.
+/// Views: the strings they point to must outlive every call that uses them.
 struct ValueSource {
   std::string_view file;
   std::string_view owner;  // the component, e.g. "Body 'r_humerus'"; may be empty

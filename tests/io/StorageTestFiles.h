@@ -2,6 +2,8 @@
 // Helpers for the Storage tests: the copied reference files, a scratch folder,
 // and an independent look at a file's text (std::istringstream, not the reader
 // under test) for expected values.
+#include <doctest/doctest.h>
+
 #include <atomic>
 #include <filesystem>
 #include <fstream>
@@ -11,6 +13,22 @@
 #include <vector>
 
 namespace sinew::test {
+
+/// The message of the E that f() throws; fails the test when it throws nothing.
+template <class E, class F>
+std::string errorOf(F&& f) {
+  try {
+    f();
+  } catch (const E& e) {
+    return e.what();
+  }
+  FAIL("no exception");
+  return {};
+}
+
+inline bool contains(const std::string& s, const std::string& part) {
+  return s.find(part) != std::string::npos;
+}
 
 inline std::filesystem::path storageData(const std::string& name) {
   return std::filesystem::path(SINEW_TEST_DATA_DIR) / "storage" / name;

@@ -11,25 +11,13 @@
 
 #include "io/StateLabels.h"
 #include "io/Storage.h"
+#include "tests/io/StorageTestFiles.h"
 
 using sinew::Storage;
+using sinew::test::contains;
+using sinew::test::errorOf;
 
 namespace {
-
-template <class E, class F>
-std::string errorOf(F&& f) {
-  try {
-    f();
-  } catch (const E& e) {
-    return e.what();
-  }
-  FAIL("no exception");
-  return {};
-}
-
-bool contains(const std::string& s, const std::string& part) {
-  return s.find(part) != std::string::npos;
-}
 
 // t: 0, 1, 1, 3 (a repeated time); columns a = 10 t, b = -t (but 7 at the second t = 1).
 Storage makeTable() {

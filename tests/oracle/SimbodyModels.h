@@ -15,6 +15,15 @@
 
 namespace sinew::testing {
 
+/// |a - ref| / |ref| (Frobenius norms); the absolute difference when ref is zero
+/// (no mobilities). How every oracle comparison measures agreement.
+template <class A, class B>
+double relativeError(const Eigen::MatrixBase<A>& a, const Eigen::MatrixBase<B>& ref) {
+  const double diff = (a - ref).norm();
+  const double scale = ref.norm();
+  return scale > 0 ? diff / scale : diff;
+}
+
 /// A sinew::Function seen through the peer's plain interface.
 class SinewPeerFunction final : public oracle::PeerFunction {
  public:

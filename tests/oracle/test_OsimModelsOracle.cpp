@@ -39,11 +39,6 @@ LoadedForOracle load(const std::string& relativePath) {
   return out;
 }
 
-double relativeError(const Vector& a, const Vector& ref) {
-  const double scale = ref.norm();
-  return scale > 0 ? (a - ref).norm() / scale : (a - ref).norm();
-}
-
 /// Simbody's FunctionBased needs three independent rotation axes and three
 /// independent translation axes, even where an axis moves by nothing; OpenSim's
 /// files often leave an unused axis parallel to a used one. An axis without a
@@ -123,7 +118,7 @@ TEST_CASE("OsimModels: Rajagopal2016 mass matrix agrees with Simbody, accelerati
   Matrix M;
   tree.calcM(s, M);
   const Matrix M_simbody = simbody.calcM();
-  CHECK((M - M_simbody).norm() / M_simbody.norm() < 1e-10);
+  CHECK(relativeError(M, M_simbody) < 1e-10);
 
   Vector qdot(s.nq());
   tree.calcQDot(s, s.getU(), qdot);

@@ -27,13 +27,6 @@ namespace {
 
 constexpr double kTolerance = 1e-10;
 
-/// |a - ref| / |ref|; the absolute difference when ref is zero (no mobilities).
-double relativeError(const Matrix& a, const Matrix& ref) {
-  const double diff = (a - ref).norm();
-  const double scale = ref.norm();
-  return scale > 0 ? diff / scale : diff;
-}
-
 struct OracleErrors {
   double udot = 0;      ///< forward dynamics
   double residual = 0;  ///< inverse dynamics at a random udot

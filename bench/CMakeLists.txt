@@ -18,7 +18,7 @@ if(NOT bench_sources)
 endif()
 
 add_executable(sinew_bench ${bench_sources})
-target_link_libraries(sinew_bench PRIVATE Sinew::engine Sinew::model Sinew::io
+target_link_libraries(sinew_bench PRIVATE Sinew::engine Sinew::model Sinew::osim
                       benchmark::benchmark_main)
 # The model files that bench_osim.cpp reads.
 target_compile_definitions(sinew_bench PRIVATE

@@ -1,4 +1,5 @@
-# sinew_add_area_library(<name> [DEPENDS <target>...])
+# sinew_add_area_library(<name> [DEPENDS <target>...] [EXCLUDE <subfolder>...]
+#                        [HEADER_DIR <dir>])
 #
 # Called from <name>/CMakeLists.txt (e.g. engine/, contact/, muscle/, io/, model/).
 # Defines the static library sinew_<name> with alias and export name
@@ -12,18 +13,32 @@
 #   installs       the library into the SinewTargets export set, and every .h
 #                  under the folder to <prefix>/include/sinew/<name>/...
 #
+# EXCLUDE leaves subfolders out (they hold another library, e.g. io/osim is
+# Sinew::osim); HEADER_DIR is the include prefix when it is not <name> (the
+# headers of io/osim install to include/sinew/io/osim).
+#
 # A DEPENDS target from another package (fcl, tinyxml2::tinyxml2) also needs a
 # find_dependency() line in cmake/SinewConfig.cmake.in.
 function(sinew_add_area_library name)
-  cmake_parse_arguments(PARSE_ARGV 1 ARG "" "" "DEPENDS")
+  cmake_parse_arguments(PARSE_ARGV 1 ARG "" "HEADER_DIR" "DEPENDS;EXCLUDE")
   if(ARG_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR
       "sinew_add_area_library(${name}): unexpected arguments '${ARG_UNPARSED_ARGUMENTS}'; "
-      "expected sinew_add_area_library(<name> [DEPENDS <target>...])")
+      "expected sinew_add_area_library(<name> [DEPENDS <target>...] [EXCLUDE <dir>...] "
+      "[HEADER_DIR <dir>])")
   endif()
 
   set(target sinew_${name})
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+  set(header_excludes "")
+  foreach(excluded IN LISTS ARG_EXCLUDE)
+    list(FILTER sources EXCLUDE REGEX "^${CMAKE_CURRENT_SOURCE_DIR}/${excluded}/")
+    list(APPEND header_excludes PATTERN "${excluded}" EXCLUDE)
+  endforeach()
+  set(header_dir "${name}")
+  if(ARG_HEADER_DIR)
+    set(header_dir "${ARG_HEADER_DIR}")
+  endif()
 
   if(sources)
     add_library(${target} STATIC ${sources})
@@ -47,6 +62,6 @@ function(sinew_add_area_library name)
           ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}"
           LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}")
   install(DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}/"
-          DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/sinew/${name}"
-          FILES_MATCHING PATTERN "*.h")
+          DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/sinew/${header_dir}"
+          FILES_MATCHING PATTERN "*.h" ${header_excludes})
 endfunction()

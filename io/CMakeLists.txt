@@ -1,11 +1,14 @@
-# Sinew::io: OpenSim file formats (.sto/.mot storage, .osim models, meshes).
-# Every .cpp/.h under io/ is picked up automatically (cmake/SinewAreaLibrary.cmake).
-sinew_add_area_library(io DEPENDS Sinew::engine Sinew::model)
+# Sinew::io: OpenSim's data files without the model layer: .sto/.mot storage
+# (io/*.cpp) and meshes (io/mesh). Sinew::osim (io/osim, its own CMakeLists)
+# reads and writes .osim models on top of Sinew::model, which itself uses
+# Sinew::io for its analyses' storages. Every .cpp/.h is picked up
+# automatically (cmake/SinewAreaLibrary.cmake).
+sinew_add_area_library(io DEPENDS Sinew::engine EXCLUDE osim)
 
-# .osim XML (io/osim) and meshes (io/mesh): tinyxml2 and tinyobjloader stay
-# private to sinew_io (no Sinew header includes them); a static library still
-# exports them as link dependencies, hence the find_dependency lines in
-# cmake/SinewConfig.cmake.in.
-find_package(tinyxml2 REQUIRED)
+# tinyobjloader stays private to sinew_io (no Sinew header includes it); a
+# static library still exports it as a link dependency, hence the
+# find_dependency line in cmake/SinewConfig.cmake.in.
 find_package(tinyobjloader REQUIRED)
-target_link_libraries(sinew_io PRIVATE tinyxml2::tinyxml2 tinyobjloader::tinyobjloader_double)
+target_link_libraries(sinew_io PRIVATE tinyobjloader::tinyobjloader_double)
+
+add_subdirectory(osim)

@@ -41,13 +41,19 @@ const Actuator::Binding& Actuator::requireBound(const char* caller, const State&
 }
 
 double Actuator::getControl(const State& s) const {
-  return s.getDiscreteVariable(requireBound("getControl", s).controlVariable)[0];
+  const Binding& b = requireBound("getControl", s);
+  b.build->system->realize(s, Stage::Velocity);
+  return b.element->getControl(s);
+}
+
+double Actuator::getOwnControl(const State& s) const {
+  return requireBound("getOwnControl", s).element->getOwnControl(s);
 }
 
 void Actuator::setControl(State& s, double control) const {
   if (!std::isfinite(control))
     throw std::invalid_argument("Actuator '" + getName() + "'::setControl: control must be finite");
-  s.updDiscreteVariable(requireBound("setControl", s).controlVariable)[0] = control;
+  requireBound("setControl", s).element->setOwnControl(s, control);
 }
 
 // CoordinateActuator ---------------------------------------------------------------------------------
@@ -63,7 +69,7 @@ void CoordinateActuator::validate() const {
 void CoordinateActuator::addToSystem(BuildContext& context) const {
   const CoordinateSlot& slot = context.findCoordinate(*this, "coordinate", getCoordinateName());
   auto& e = context.system().addForce<CoordinateActuatorElement>(
-      getName(), MobilitySlot{slot.body, slot.whichQ}, getOptimalForce());
+      getName(), getControlRange(), MobilitySlot{slot.body, slot.whichQ}, getOptimalForce());
   context.actuators.emplace_back(this, &e);
 }
 
@@ -86,7 +92,7 @@ void PointActuator::validate() const {
 void PointActuator::addToSystem(BuildContext& context) const {
   const BodyIndex body = context.findBody(*this, "body", getString(body_));
   auto& e = context.system().addForce<PointActuatorElement>(
-      getName(), body, getVec3(point_), getBool(pointIsGlobal_),
+      getName(), getControlRange(), body, getVec3(point_), getBool(pointIsGlobal_),
       requireUnit(*this, "direction", getVec3(direction_)), getBool(forceIsGlobal_), getOptimalForce());
   context.actuators.emplace_back(this, &e);
 }
@@ -116,7 +122,7 @@ void TorqueActuator::addToSystem(BuildContext& context) const {
   const BodyIndex a = context.findBody(*this, "bodyA", getString(bodyA_));
   const BodyIndex b = context.findBody(*this, "bodyB", getString(bodyB_));
   auto& e = context.system().addForce<TorqueActuatorElement>(
-      getName(), a, b, requireUnit(*this, "axis", getVec3(axis_)), getBool(torqueIsGlobal_), getOptimalForce());
+      getName(), getControlRange(), a, b, requireUnit(*this, "axis", getVec3(axis_)), getBool(torqueIsGlobal_), getOptimalForce());
   context.actuators.emplace_back(this, &e);
 }
 

@@ -1,9 +1,9 @@
 #pragma once
 // Actuators: forces driven by a control (category "Force"; isA("Actuator")).
-// Common properties: min_control (-Inf), max_control (Inf); the control is a
-// value per State (a discrete variable, default 0) read through getControl(s):
-// the hook a later Controller drives. Controls are not clamped to
-// [min_control, max_control] (OpenSim 4 removed that for non-muscles).
+// Common properties: min_control (-Inf), max_control (Inf). The control at a
+// State is the actuator's own value (setControl, default 0) plus what every
+// controller adds (model/Controllers.h), clamped to [min_control, max_control]
+// (engine/controls/ControlledElement.h).
 //   CoordinateActuator   coordinate, optimal_force (1): tau = optimal_force * control
 //                        on the coordinate's mobility
 //   PointActuator        body, point (0 0 0), point_is_global (false), direction
@@ -24,14 +24,19 @@ class Actuator : public Force {
   double getOptimalForce() const { return getDouble(optimalForce_); }
   void setOptimalForce(double f) { setDouble(optimalForce_, f); }
 
-  /// The control in s (after Model::initSystem(); throws otherwise).
+  ControlRange getControlRange() const { return {getMinControl(), getMaxControl()}; }
+
+  /// The control in s, controllers included and clamped (realizes s to Velocity;
+  /// after Model::initSystem(); throws otherwise).
   double getControl(const State& s) const;
-  /// Backs s up to Velocity (forces change).
+  /// The actuator's own control (what setControl set).
+  double getOwnControl(const State& s) const;
+  /// Sets the actuator's own control; backs s up to Position.
   void setControl(State& s, double control) const;
 
   struct Binding {
     std::shared_ptr<const struct ModelBuild> build;
-    int controlVariable = -1;
+    const ControlledElement* element = nullptr;
   };
   void bind(Binding b) const { binding_.value = std::move(b); }
   void validate() const override;

@@ -12,7 +12,6 @@ namespace sinew::model {
 
 class Model;
 class Actuator;
-class ControlledElement;
 
 /// A model frame located on an engine body: X_BF places frame F on body B.
 struct FrameOnBody {

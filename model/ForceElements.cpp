@@ -149,22 +149,19 @@ void PrescribedForceElement::calcForces(const MultibodyTree& tree, const State& 
 }
 
 // Actuators ----------------------------------------------------------------------------------------------
-void ControlledElement::allocate(StateLayout& layout) {
-  controlVariable_ = layout.addDiscreteVariable({getName() + "/control", Stage::Dynamics, Vector::Zero(1)});
-}
-
-CoordinateActuatorElement::CoordinateActuatorElement(std::string name, MobilitySlot slot, double optimalForce)
-    : ControlledElement(std::move(name)), slot_(slot), optimalForce_(optimalForce) {}
+CoordinateActuatorElement::CoordinateActuatorElement(std::string name, ControlRange range,
+                                                     MobilitySlot slot, double optimalForce)
+    : ControlledElement(std::move(name), range), slot_(slot), optimalForce_(optimalForce) {}
 
 void CoordinateActuatorElement::calcForces(const MultibodyTree& tree, const State& s,
                                            ForceAccumulator& f) const {
   f.mobilityForces[uIndex(tree, slot_)] += optimalForce_ * getControl(s);
 }
 
-PointActuatorElement::PointActuatorElement(std::string name, BodyIndex body, const Vec3& point,
+PointActuatorElement::PointActuatorElement(std::string name, ControlRange range, BodyIndex body, const Vec3& point,
                                            bool pointIsGlobal, const Vec3& unitDirection,
                                            bool forceIsGlobal, double optimalForce)
-    : ControlledElement(std::move(name)), body_(body), point_(point), direction_(unitDirection),
+    : ControlledElement(std::move(name), range), body_(body), point_(point), direction_(unitDirection),
       pointIsGlobal_(pointIsGlobal), forceIsGlobal_(forceIsGlobal), optimalForce_(optimalForce) {}
 
 void PointActuatorElement::calcForces(const MultibodyTree& tree, const State& s, ForceAccumulator& f) const {
@@ -175,9 +172,9 @@ void PointActuatorElement::calcForces(const MultibodyTree& tree, const State& s,
   tree.addInStationForce(s, body_, p_B, force_G, f.bodyForces_G);
 }
 
-TorqueActuatorElement::TorqueActuatorElement(std::string name, BodyIndex bodyA, BodyIndex bodyB,
+TorqueActuatorElement::TorqueActuatorElement(std::string name, ControlRange range, BodyIndex bodyA, BodyIndex bodyB,
                                              const Vec3& unitAxis, bool torqueIsGlobal, double optimalForce)
-    : ControlledElement(std::move(name)), bodyA_(bodyA), bodyB_(bodyB), axis_(unitAxis),
+    : ControlledElement(std::move(name), range), bodyA_(bodyA), bodyB_(bodyB), axis_(unitAxis),
       torqueIsGlobal_(torqueIsGlobal), optimalForce_(optimalForce) {}
 
 void TorqueActuatorElement::calcForces(const MultibodyTree& tree, const State& s, ForceAccumulator& f) const {

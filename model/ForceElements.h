@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "engine/math/Function.h"
+#include "engine/controls/ControlledElement.h"
 #include "engine/system/ForceElement.h"
 
 namespace sinew::model {
@@ -94,22 +95,11 @@ class PrescribedForceElement final : public ForceElement {
   Triple force_, point_, torque_;
 };
 
-/// Base of the actuator elements: one control per State (a discrete variable).
-class ControlledElement : public ForceElement {
- public:
-  using ForceElement::ForceElement;
-  void allocate(StateLayout& layout) override;
-  int getControlVariable() const { return controlVariable_; }
-  double getControl(const State& s) const { return s.getDiscreteVariable(controlVariable_)[0]; }
-
- private:
-  int controlVariable_ = -1;
-};
-
 /// tau = optimal_force * control on one mobility.
 class CoordinateActuatorElement final : public ControlledElement {
  public:
-  CoordinateActuatorElement(std::string name, MobilitySlot slot, double optimalForce);
+  CoordinateActuatorElement(std::string name, ControlRange range, MobilitySlot slot,
+                            double optimalForce);
   void calcForces(const MultibodyTree& tree, const State& s, ForceAccumulator& f) const override;
 
  private:
@@ -120,7 +110,7 @@ class CoordinateActuatorElement final : public ControlledElement {
 /// F = optimal_force * control * direction at a point of a body.
 class PointActuatorElement final : public ControlledElement {
  public:
-  PointActuatorElement(std::string name, BodyIndex body, const Vec3& point, bool pointIsGlobal,
+  PointActuatorElement(std::string name, ControlRange range, BodyIndex body, const Vec3& point, bool pointIsGlobal,
                        const Vec3& unitDirection, bool forceIsGlobal, double optimalForce);
   void calcForces(const MultibodyTree& tree, const State& s, ForceAccumulator& f) const override;
 
@@ -134,7 +124,7 @@ class PointActuatorElement final : public ControlledElement {
 /// T = optimal_force * control * axis on body A, -T on body B.
 class TorqueActuatorElement final : public ControlledElement {
  public:
-  TorqueActuatorElement(std::string name, BodyIndex bodyA, BodyIndex bodyB, const Vec3& unitAxis,
+  TorqueActuatorElement(std::string name, ControlRange range, BodyIndex bodyA, BodyIndex bodyB, const Vec3& unitAxis,
                         bool torqueIsGlobal, double optimalForce);
   void calcForces(const MultibodyTree& tree, const State& s, ForceAccumulator& f) const override;
 

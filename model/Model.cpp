@@ -453,7 +453,7 @@ State Model::initSystem() {
                            engine[i].lock, engine[i].clamp, engine[i].prescribed});
   }
   for (const auto& [actuator, element] : context.actuators)
-    actuator->bind({build, element->getControlVariable()});
+    actuator->bind({build, element});
   bodyIndices_.clear();
   for (const Body* body : bodies)
     for (const auto& [component, index] : context.bodies)

@@ -33,6 +33,11 @@ foreach(area IN LISTS SINEW_AREAS)
   endif()
 endforeach()
 
+# The io suite also covers .osim (Sinew::osim lives in io/osim).
+if(TARGET sinew_osim)
+  target_link_libraries(sinew_io_tests PRIVATE Sinew::osim)
+endif()
+
 # The `sinew` command: its argument parsing (apps/sinew/CommandLine.h) and the
 # command as a process.
 file(GLOB apps_test_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/apps/*.cpp")

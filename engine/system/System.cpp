@@ -1,6 +1,9 @@
 #include "engine/system/System.h"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace sinew {
 
@@ -17,11 +20,27 @@ void System::addForceElement(std::unique_ptr<ForceElement> element) {
   forces_.push_back(std::move(element));
 }
 
+void System::addControllerElement(std::unique_ptr<ControllerElement> controller) {
+  if (isBuilt())
+    throw std::logic_error("System::addController: cannot add controller '" +
+                           controller->getName() + "'; the system is already built");
+  controllers_.push_back(std::move(controller));
+}
+
 void System::buildSystem() {
   if (isBuilt()) throw std::logic_error("System::buildSystem: the system is already built");
   auto layout = std::make_shared<StateLayout>();
   tree_.finalize(*layout);
   for (auto& f : forces_) f->allocate(*layout);
+  for (auto& c : controllers_) c->allocate(*layout);
+  std::vector<ControlledElement*> controlled;
+  for (auto& f : forces_)
+    if (auto* element = dynamic_cast<ControlledElement*>(f.get())) controlled.push_back(element);
+  const int numControls = static_cast<int>(controlled.size());
+  controlsIndex_ =
+      layout->addCacheEntry("controls", Stage::Velocity, ControlsCache{Vector::Zero(numControls)});
+  for (int i = 0; i < numControls; ++i) controlled[i]->bindControl(i, controlsIndex_);
+  controlled_.assign(controlled.begin(), controlled.end());
   AppliedForcesCache applied;
   applied.bodyForces_G.assign(tree_.getNumBodies(), SpatialVec::Zero());
   applied.mobilityForces = Vector::Zero(tree_.nu());
@@ -77,6 +96,7 @@ void System::realizeStage(const State& s, Stage stage) const {
       tree_.realizeVelocity(s);
       tree_.calcQDot(s, s.getU(), s.updQDotCache());
       for (const auto& f : forces_) f->realizeVelocity(tree_, s);
+      computeControls(s);
       break;
     case Stage::Dynamics: {
       AppliedForcesCache& applied = s.updCacheEntry(forcesIndex_);
@@ -102,6 +122,26 @@ void System::realizeStage(const State& s, Stage stage) const {
       for (const auto& f : forces_) f->realizeReport(tree_, s);
       break;
   }
+}
+
+void System::computeControls(const State& s) const {
+  if (controlled_.empty()) return;
+  Vector& controls = s.updCacheEntry(controlsIndex_).values;
+  for (int i = 0; i < getNumControls(); ++i) controls[i] = controlled_[i]->getOwnControl(s);
+  for (const auto& c : controllers_) c->addInControls(tree_, s, controls);
+  for (int i = 0; i < getNumControls(); ++i) {
+    const ControlRange& range = controlled_[i]->getControlRange();
+    if (std::isnan(controls[i]))
+      throw std::runtime_error("System: the control of '" + controlled_[i]->getName() +
+                               "' is NaN at time " + std::to_string(s.getTime()) +
+                               " (check the controllers)");
+    controls[i] = std::clamp(controls[i], range.min, range.max);
+  }
+}
+
+const Vector& System::getControls(const State& s) const {
+  s.requireStage(Stage::Velocity, "System::getControls");
+  return s.getCacheEntry(controlsIndex_).values;
 }
 
 const AppliedForcesCache& System::getAppliedForces(const State& s) const {

@@ -1,5 +1,6 @@
 #pragma once
-// A System: the matter subsystem (the multibody tree) plus force elements.
+// A System: the matter subsystem (the multibody tree), force elements and
+// controllers.
 // Build it, call buildSystem() (realizes Topology: the structure is frozen and
 // every State layout fixed), then make States and realize them. A built
 // System is const: many States can be realized on many threads at once.
@@ -8,6 +9,8 @@
 #include <vector>
 
 #include "engine/constraints/ConstraintSet.h"
+#include "engine/controls/ControlledElement.h"
+#include "engine/controls/ControllerElement.h"
 #include "engine/system/ForceElement.h"
 
 namespace sinew {
@@ -40,6 +43,23 @@ class System {
   }
   int getNumForces() const { return static_cast<int>(forces_.size()); }
   const ForceElement& getForce(int i) const { return *forces_.at(i); }
+
+  /// Adds a controller; the System owns it (engine/controls/ControllerElement.h).
+  template <class C>
+  C& addController(std::unique_ptr<C> controller) {
+    C& ref = *controller;
+    addControllerElement(std::move(controller));
+    return ref;
+  }
+  int getNumControllers() const { return static_cast<int>(controllers_.size()); }
+  const ControllerElement& getController(int i) const { return *controllers_.at(i); }
+  /// The controlled elements in control-index order (after buildSystem).
+  int getNumControls() const { return static_cast<int>(controlled_.size()); }
+  const ControlledElement& getControlledElement(int controlIndex) const {
+    return *controlled_.at(controlIndex);
+  }
+  /// Every control, clamped (Velocity stage).
+  const Vector& getControls(const State& s) const;
 
   /// Realizes Topology: freezes the tree and the force set, fixes the layout.
   void buildSystem();
@@ -103,10 +123,15 @@ class System {
 
  private:
   void addForceElement(std::unique_ptr<ForceElement> element);
+  void addControllerElement(std::unique_ptr<ControllerElement> controller);
   void realizeStage(const State& s, Stage stage) const;
+  void computeControls(const State& s) const;
 
   MultibodyTree tree_;
   std::vector<std::unique_ptr<ForceElement>> forces_;
+  std::vector<std::unique_ptr<ControllerElement>> controllers_;
+  std::vector<const ControlledElement*> controlled_;
+  CacheIndex<ControlsCache> controlsIndex_;
   std::shared_ptr<const StateLayout> layout_;
   CacheIndex<AppliedForcesCache> forcesIndex_;
   ConstraintSet constraints_;

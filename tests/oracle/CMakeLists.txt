@@ -34,7 +34,7 @@ string(REPLACE "-DNDEBUG" "" CMAKE_CXX_FLAGS "${CMAKE_CXX_FLAGS}")
 
 add_executable(sinew_oracle_tests ${oracle_sources} "${PROJECT_SOURCE_DIR}/tests/main.cpp")
 target_link_libraries(sinew_oracle_tests PRIVATE
-  Sinew::engine Sinew::model Sinew::io doctest::doctest SimTKsimbody SimTKmath SimTKcommon)
+  Sinew::engine Sinew::model Sinew::osim doctest::doctest SimTKsimbody SimTKmath SimTKcommon)
 target_compile_definitions(sinew_oracle_tests PRIVATE
   SINEW_TEST_DATA_DIR="${SINEW_TEST_DATA_DIR}"
   SINEW_COMMAND_PATH="$<TARGET_FILE:sinew>")

@@ -56,6 +56,29 @@ void Actuator::setControl(State& s, double control) const {
   requireBound("setControl", s).element->setOwnControl(s, control);
 }
 
+double Actuator::getActuation(const State&) const {
+  throw std::logic_error(describe() + "::getActuation: not implemented for " + typeName());
+}
+
+double Actuator::getSpeed(const State&) const {
+  throw std::logic_error(describe() + "::getSpeed: not implemented for " + typeName());
+}
+
+void Actuator::getRecordValues(const State& s, std::vector<double>& values) const {
+  values.push_back(getActuation(s));
+}
+
+namespace {
+
+/// The actuator's engine element as E, s realized to Velocity.
+template <class E>
+const E& elementAt(const Actuator::Binding& b, const State& s) {
+  b.build->system->realize(s, Stage::Velocity);
+  return static_cast<const E&>(*b.element);
+}
+
+}  // namespace
+
 // CoordinateActuator ---------------------------------------------------------------------------------
 CoordinateActuator::CoordinateActuator(std::string coordinate) : ComponentBase(std::string()) {
   coordinate_ = addProperty(Property::makeString("coordinate", ""));
@@ -71,6 +94,14 @@ void CoordinateActuator::addToSystem(BuildContext& context) const {
   auto& e = context.system().addForce<CoordinateActuatorElement>(
       getName(), getControlRange(), MobilitySlot{slot.body, slot.whichQ}, getOptimalForce());
   context.actuators.emplace_back(this, &e);
+}
+
+double CoordinateActuator::getActuation(const State& s) const {
+  return elementAt<CoordinateActuatorElement>(requireBound("getActuation", s), s).calcActuation(s);
+}
+double CoordinateActuator::getSpeed(const State& s) const {
+  const Binding& b = requireBound("getSpeed", s);
+  return elementAt<CoordinateActuatorElement>(b, s).calcSpeed(b.build->system->getTree(), s);
 }
 
 // PointActuator ------------------------------------------------------------------------------------------
@@ -95,6 +126,14 @@ void PointActuator::addToSystem(BuildContext& context) const {
       getName(), getControlRange(), body, getVec3(point_), getBool(pointIsGlobal_),
       requireUnit(*this, "direction", getVec3(direction_)), getBool(forceIsGlobal_), getOptimalForce());
   context.actuators.emplace_back(this, &e);
+}
+
+double PointActuator::getActuation(const State& s) const {
+  return elementAt<PointActuatorElement>(requireBound("getActuation", s), s).calcActuation(s);
+}
+double PointActuator::getSpeed(const State& s) const {
+  const Binding& b = requireBound("getSpeed", s);
+  return elementAt<PointActuatorElement>(b, s).calcSpeed(b.build->system->getTree(), s);
 }
 
 // TorqueActuator -----------------------------------------------------------------------------------------
@@ -124,6 +163,14 @@ void TorqueActuator::addToSystem(BuildContext& context) const {
   auto& e = context.system().addForce<TorqueActuatorElement>(
       getName(), getControlRange(), a, b, requireUnit(*this, "axis", getVec3(axis_)), getBool(torqueIsGlobal_), getOptimalForce());
   context.actuators.emplace_back(this, &e);
+}
+
+double TorqueActuator::getActuation(const State& s) const {
+  return elementAt<TorqueActuatorElement>(requireBound("getActuation", s), s).calcActuation(s);
+}
+double TorqueActuator::getSpeed(const State& s) const {
+  const Binding& b = requireBound("getSpeed", s);
+  return elementAt<TorqueActuatorElement>(b, s).calcSpeed(b.build->system->getTree(), s);
 }
 
 }  // namespace sinew::model

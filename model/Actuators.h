@@ -34,6 +34,18 @@ class Actuator : public Force {
   /// Sets the actuator's own control; backs s up to Position.
   void setControl(State& s, double control) const;
 
+  // Actuation (OpenSim's ScalarActuator; the Actuation analysis reports these) -------
+  /// The actuator's scalar force or torque (after initSystem(); realizes s to Velocity).
+  /// Each kind overrides it; the base throws std::logic_error naming the type.
+  virtual double getActuation(const State& s) const;
+  /// The speed conjugate to the actuation (actuation * speed is the power delivered).
+  virtual double getSpeed(const State& s) const;
+  /// Power delivered to the model: getActuation(s) * getSpeed(s) unless overridden.
+  virtual double getPower(const State& s) const { return getActuation(s) * getSpeed(s); }
+  /// ForceReporter: one column named after the actuator, its actuation.
+  std::vector<std::string> getRecordLabels() const override { return {getName()}; }
+  void getRecordValues(const State& s, std::vector<double>& appendTo) const override;
+
   struct Binding {
     std::shared_ptr<const struct ModelBuild> build;
     const ControlledElement* element = nullptr;
@@ -45,9 +57,10 @@ class Actuator : public Force {
   explicit Actuator(std::string name);
   /// optimal_force is added by each kind after its own properties (OpenSim's order).
   int minControl_, maxControl_, optimalForce_;
+  /// Throws std::logic_error naming the actuator unless it is part of the current build.
+  const Binding& requireBound(const char* caller, const State& s) const;
 
  private:
-  const Binding& requireBound(const char* caller, const State& s) const;
   mutable NotCopied<Binding> binding_;
 };
 
@@ -58,6 +71,9 @@ class CoordinateActuator final : public ComponentBase<CoordinateActuator, Actuat
   const std::string& getCoordinateName() const { return getString(coordinate_); }
   void validate() const override;
   void addToSystem(BuildContext& context) const override;
+  /// optimal_force * control; speed: the coordinate's speed.
+  double getActuation(const State& s) const override;
+  double getSpeed(const State& s) const override;
 
  private:
   int coordinate_;
@@ -73,6 +89,9 @@ class PointActuator final : public ComponentBase<PointActuator, Actuator> {
   void setForceIsGlobal(bool g) { setBool(forceIsGlobal_, g); }
   void validate() const override;
   void addToSystem(BuildContext& context) const override;
+  /// optimal_force * control; speed: the point's velocity along the force direction.
+  double getActuation(const State& s) const override;
+  double getSpeed(const State& s) const override;
 
  private:
   int body_, point_, pointIsGlobal_, direction_, forceIsGlobal_;
@@ -85,6 +104,9 @@ class TorqueActuator final : public ComponentBase<TorqueActuator, Actuator> {
   const char* typeName() const override { return "TorqueActuator"; }
   void validate() const override;
   void addToSystem(BuildContext& context) const override;
+  /// optimal_force * control; speed: bodyA's angular velocity relative to bodyB about the axis.
+  double getActuation(const State& s) const override;
+  double getSpeed(const State& s) const override;
 
  private:
   int bodyA_, bodyB_, axis_, torqueIsGlobal_;

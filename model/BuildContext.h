@@ -2,6 +2,8 @@
 // What Model::initSystem() hands to forces and constraints while it builds the
 // engine System: the system under construction, socket-path resolution and
 // coordinate lookup. Errors name the component and the socket.
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -12,6 +14,8 @@ namespace sinew::model {
 
 class Model;
 class Actuator;
+class Force;
+struct ModelBuild;
 
 /// A model frame located on an engine body: X_BF places frame F on body B.
 struct FrameOnBody {
@@ -37,6 +41,13 @@ class BuildContext {
   const MultibodyTree& tree() const { return system_.getTree(); }
   const Model& model() const { return model_; }
   void warn(std::string message) { warnings_.push_back(std::move(message)); }
+  /// Warns only the first time `key` is given during this build.
+  void warnOnce(const std::string& key, std::string message) {
+    for (const std::string& k : warnedKeys_)
+      if (k == key) return;
+    warnedKeys_.push_back(key);
+    warn(std::move(message));
+  }
 
   /// Resolves socket `socket` of `owner` (value `path`): "/ground",
   /// "/bodyset/<b>", "/bodyset/<b>/<frame>", "/jointset/<j>/<frame>",
@@ -69,6 +80,14 @@ class BuildContext {
   std::vector<std::pair<const Component*, BodyIndex>> bodies;  ///< Ground and every Body
   /// Actuators and their elements, bound once the System is built.
   std::vector<std::pair<const Actuator*, const ControlledElement*>> actuators;
+  /// Every force's engine elements, bound once the System is built (Force::bindElements).
+  std::vector<std::pair<const Force*, const ForceElement*>> forceElements;
+  void recordElement(const Force& owner, const ForceElement& element) {
+    forceElements.emplace_back(&owner, &element);
+  }
+  /// Run by Model::initSystem() once the build is bound (a CustomController's engine
+  /// controller keeps a weak reference to it to know its model is still alive).
+  std::vector<std::function<void(const std::shared_ptr<const ModelBuild>&)>> whenBuilt;
 
  private:
   FrameOnComponent resolveAt(const Component& owner, const char* socket, const std::string& path,
@@ -77,6 +96,7 @@ class BuildContext {
   const Model& model_;
   System& system_;
   std::vector<std::string>& warnings_;
+  std::vector<std::string> warnedKeys_;
 };
 
 }  // namespace sinew::model

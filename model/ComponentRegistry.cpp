@@ -3,6 +3,13 @@
 #include <stdexcept>
 
 #include "model/Model.h"
+#include "model/analyses/Actuation.h"
+#include "model/analyses/BodyKinematics.h"
+#include "model/analyses/ForceReporter.h"
+#include "model/analyses/Kinematics.h"
+#include "model/analyses/MuscleAnalysis.h"
+#include "model/analyses/PointKinematics.h"
+#include "model/Muscles.h"
 
 namespace sinew::model {
 
@@ -44,6 +51,20 @@ ComponentRegistry ComponentRegistry::standard() {
   r.add<CoordinateActuator>();
   r.add<PointActuator>();
   r.add<TorqueActuator>();
+  // Controllers and controls
+  r.add<PrescribedController>();
+  r.add<ControlSetController>();
+  r.add<ControlSet>();
+  r.add<ControlLinear>();
+  r.add<ControlLinearNode>();
+  // Muscles and their paths
+  r.add<Thelen2003Muscle>();
+  r.add<Thelen2003Muscle_Deprecated>();
+  r.add<GeometryPath>();
+  r.add<PathPoint>();
+  r.add<ConditionalPathPoint>();
+  r.add<MovingPathPoint>();
+  r.add<PathWrap>();
   // Functions
   r.add<Constant>();
   r.add<LinearFunction>();
@@ -56,6 +77,13 @@ ComponentRegistry ComponentRegistry::standard() {
   r.add<StepFunction>();
   r.add<Sine>();
   r.add<MultiplierFunction>();
+  // Analyses (setup files' AnalysisSet; never part of a model file)
+  r.add<Kinematics>();
+  r.add<BodyKinematics>();
+  r.add<PointKinematics>();
+  r.add<Actuation>();
+  r.add<ForceReporter>();
+  r.add<MuscleAnalysis>();
   // Display geometry
   r.add<Appearance>();
   r.add<SurfaceProperties>();

@@ -155,6 +155,41 @@ void CustomJoint::validate() const {
   }
 }
 
+namespace {
+
+/// Whether `axis` is q itself: no function (the default identity), or a
+/// LinearFunction of slope exactly 1 and intercept 0.
+bool isIdentityOfCoordinate(const TransformAxis& axis) {
+  if (axis.getCoordinateNames().size() != 1) return false;
+  if (!axis.hasFunction()) return true;
+  const auto* linear = dynamic_cast<const LinearFunction*>(&axis.getFunction());
+  return linear && linear->getSlope() == 1.0 && linear->getIntercept() == 0.0;
+}
+
+/// A rotation taking `from` (a unit vector) onto the unit vector along `to`.
+Rotation rotationTaking(const Vec3& from, const Vec3& to) {
+  const Eigen::Quaterniond q = Eigen::Quaterniond::FromTwoVectors(from, to.normalized());
+  return Rotation::fromApproximateMatrix(q.toRotationMatrix());
+}
+
+}  // namespace
+
+Joint::PlacedMobilizer CustomJoint::createPlacedMobilizer() const {
+  Mobilizer general = createMobilizer();  // validates
+  if (getNumCoordinates() != 1) return {std::move(general), Rotation()};
+  const SpatialTransform& t = getSpatialTransform();
+  int moving = -1;
+  for (int a = 0; a < 6; ++a) {
+    if (!axisFunction(*this, t.getAxis(a))) continue;  // no displacement
+    if (moving >= 0) return {std::move(general), Rotation()};
+    moving = a;
+  }
+  if (moving < 0 || !isIdentityOfCoordinate(t.getAxis(moving))) return {std::move(general), Rotation()};
+  const Vec3 direction = t.getAxis(moving).getAxis();
+  if (moving < 3) return {PinMobilizer{}, rotationTaking(Vec3::UnitZ(), direction)};
+  return {SliderMobilizer{}, rotationTaking(Vec3::UnitX(), direction)};
+}
+
 Mobilizer CustomJoint::createMobilizer() const {
   validate();
   std::array<FunctionBasedAxis, 6> axes;

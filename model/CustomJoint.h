@@ -66,6 +66,10 @@ class CustomJoint final : public ComponentBase<CustomJoint, Joint> {
   int requiredNumCoordinates() const override;
   MotionType coordinateMotionType(int i) const override;
   Mobilizer createMobilizer() const override;
+  /// A single coordinate q driving one axis as the angle (or displacement) q itself,
+  /// every other axis still: a PinMobilizer (SliderMobilizer) in frames rotated so
+  /// that its Z (X) is the axis. Otherwise the function-based mobilizer.
+  PlacedMobilizer createPlacedMobilizer() const override;
   void validate() const override;
 
  private:

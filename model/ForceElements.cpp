@@ -35,11 +35,14 @@ GeneralizedSpringElement::GeneralizedSpringElement(std::string name, MobilitySlo
                                                    double q0, double c)
     : ForceElement(std::move(name)), slot_(slot), k_(k), q0_(q0), c_(c) {}
 
+double GeneralizedSpringElement::calcGeneralizedForce(const MultibodyTree& tree, const State& s) const {
+  const double q = s.getQ()[qIndex(tree, slot_)];
+  return -k_ * (q - q0_) - c_ * s.getU()[uIndex(tree, slot_)];
+}
+
 void GeneralizedSpringElement::calcForces(const MultibodyTree& tree, const State& s,
                                           ForceAccumulator& f) const {
-  const double q = s.getQ()[qIndex(tree, slot_)];
-  const int u = uIndex(tree, slot_);
-  f.mobilityForces[u] += -k_ * (q - q0_) - c_ * s.getU()[u];
+  f.mobilityForces[uIndex(tree, slot_)] += calcGeneralizedForce(tree, s);
 }
 
 double GeneralizedSpringElement::calcPotentialEnergy(const MultibodyTree& tree, const State& s) const {
@@ -58,10 +61,13 @@ double CoordinateLimitElement::calcLimitForce(double q, double u) const {
          p_.lowerStiffness * sLow * (p_.lowerLimit - q) - p_.damping * (sUp + sLow) * u;
 }
 
+double CoordinateLimitElement::calcGeneralizedForce(const MultibodyTree& tree, const State& s) const {
+  return calcLimitForce(s.getQ()[qIndex(tree, slot_)], s.getU()[uIndex(tree, slot_)]);
+}
+
 void CoordinateLimitElement::calcForces(const MultibodyTree& tree, const State& s,
                                         ForceAccumulator& f) const {
-  const int u = uIndex(tree, slot_);
-  f.mobilityForces[u] += calcLimitForce(s.getQ()[qIndex(tree, slot_)], s.getU()[u]);
+  f.mobilityForces[uIndex(tree, slot_)] += calcGeneralizedForce(tree, s);
 }
 
 double CoordinateLimitElement::calcPotentialEnergy(const MultibodyTree& tree, const State& s) const {
@@ -75,9 +81,10 @@ BushingElement::BushingElement(std::string name, BodyIndex body1, const Transfor
                                BodyIndex body2, const Transform& X_B2M, Parameters p)
     : ForceElement(std::move(name)), body1_(body1), body2_(body2), X_B1F_(X_B1F), X_B2M_(X_B2M), p_(p) {}
 
-void BushingElement::calcForces(const MultibodyTree& tree, const State& s, ForceAccumulator& f) const {
-  // Inputs: poses and velocities of both bodies. Outputs: equal and opposite
-  // torques and forces on them.
+void BushingElement::calcLoads(const MultibodyTree& tree, const State& s, Vec3& torque_G,
+                               Vec3& force_G) const {
+  // Inputs: poses and velocities of both bodies. Outputs: the torque and the force
+  // on body 2 at Mo (equal and opposite ones act on body 1).
   const Transform X_GF = tree.getBodyTransform(s, body1_) * X_B1F_;
   const Transform X_GM = tree.getBodyTransform(s, body2_) * X_B2M_;
   const Transform X_FM = X_GF.inverse() * X_GM;
@@ -100,14 +107,31 @@ void BushingElement::calcForces(const MultibodyTree& tree, const State& s, Force
                         p_.rotationalDamping.cwiseProduct(thetadot));
   const Vec3 fP = -(p_.translationalStiffness.cwiseProduct(p_FM) +
                     p_.translationalDamping.cwiseProduct(pdot));
-  const Vec3 torque_G = R_GF * (N.transpose() * fTheta);
-  const Vec3 force_G = R_GF * fP;
+  torque_G = R_GF * (N.transpose() * fTheta);
+  force_G = R_GF * fP;
+}
+
+void BushingElement::calcForces(const MultibodyTree& tree, const State& s, ForceAccumulator& f) const {
+  Vec3 torque_G, force_G;
+  calcLoads(tree, s, torque_G, force_G);
   const Vec3 p_B2Mo = X_B2M_.p();
-  const Vec3 p_B1C = tree.getBodyTransform(s, body1_).inverse() * X_GM.p();
+  const Vec3 p_B1C = tree.getBodyTransform(s, body1_).inverse() * (tree.getBodyTransform(s, body2_) * p_B2Mo);
   tree.addInStationForce(s, body2_, p_B2Mo, force_G, f.bodyForces_G);
   tree.addInStationForce(s, body1_, p_B1C, -force_G, f.bodyForces_G);
   tree.addInBodyTorque(s, body2_, torque_G, f.bodyForces_G);
   tree.addInBodyTorque(s, body1_, -torque_G, f.bodyForces_G);
+}
+
+void BushingElement::calcBodyForces(const MultibodyTree& tree, const State& s, SpatialVec& F_GB1,
+                                    SpatialVec& F_GB2) const {
+  Vec3 torque_G, force_G;
+  calcLoads(tree, s, torque_G, force_G);
+  const Vec3 p_GMo = tree.getBodyTransform(s, body2_) * X_B2M_.p();
+  const Vec3 r1 = p_GMo - tree.getBodyTransform(s, body1_).p();  // Bo1 to Mo
+  const Vec3 r2 = p_GMo - tree.getBodyTransform(s, body2_).p();  // Bo2 to Mo
+  F_GB2 << torque_G + r2.cross(force_G), force_G;
+  F_GB1 << -torque_G - r1.cross(force_G), -force_G;
+  if (body1_ == body2_) F_GB1 = F_GB2 = F_GB1 + F_GB2;  // one body: both report the net
 }
 
 double BushingElement::calcPotentialEnergy(const MultibodyTree& tree, const State& s) const {
@@ -119,11 +143,10 @@ double BushingElement::calcPotentialEnergy(const MultibodyTree& tree, const Stat
 }
 
 // PrescribedForceElement ------------------------------------------------------------------------------
-PrescribedForceElement::PrescribedForceElement(std::string name, BodyIndex appliedBody,
-                                               const Vec3& defaultPoint_B, Placement forceFrame,
-                                               Placement pointFrame, Triple force, Triple point,
-                                               Triple torque)
-    : ForceElement(std::move(name)), body_(appliedBody), defaultPoint_B_(defaultPoint_B),
+PrescribedForceElement::PrescribedForceElement(std::string name, Placement appliedFrame,
+                                               Placement forceFrame, Placement pointFrame,
+                                               Triple force, Triple point, Triple torque)
+    : ForceElement(std::move(name)), body_(appliedFrame.body), X_BA_(appliedFrame.X_BF),
       forceFrame_(forceFrame), pointFrame_(pointFrame), force_(std::move(force)),
       point_(std::move(point)), torque_(std::move(torque)) {}
 
@@ -133,25 +156,43 @@ Vec3 PrescribedForceElement::evaluate(const Triple& functions, double t) {
   return v;
 }
 
+Mat33 PrescribedForceElement::calcR_GE(const MultibodyTree& tree, const State& s) const {
+  return tree.getBodyTransform(s, forceFrame_.body).R().matrix() * forceFrame_.X_BF.R().matrix();
+}
+
+Vec3 PrescribedForceElement::calcPointOnBody(const MultibodyTree& tree, const State& s) const {
+  if (!point_[0]) return X_BA_.p();
+  const Transform X_GP = tree.getBodyTransform(s, pointFrame_.body) * pointFrame_.X_BF;
+  return tree.getBodyTransform(s, body_).inverse() * (X_GP * evaluate(point_, s.getTime()));
+}
+
+Vec3 PrescribedForceElement::calcForceInGround(const MultibodyTree& tree, const State& s) const {
+  return force_[0] ? Vec3(calcR_GE(tree, s) * evaluate(force_, s.getTime())) : Vec3::Zero();
+}
+
+Vec3 PrescribedForceElement::calcTorqueInGround(const MultibodyTree& tree, const State& s) const {
+  return torque_[0] ? Vec3(calcR_GE(tree, s) * evaluate(torque_, s.getTime())) : Vec3::Zero();
+}
+
+Vec3 PrescribedForceElement::calcPointInAppliedFrame(const MultibodyTree& tree, const State& s) const {
+  return X_BA_.inverse() * calcPointOnBody(tree, s);
+}
+
 void PrescribedForceElement::calcForces(const MultibodyTree& tree, const State& s,
                                         ForceAccumulator& f) const {
-  const double t = s.getTime();
-  const Mat33 R_GE = tree.getBodyTransform(s, forceFrame_.body).R().matrix() * forceFrame_.X_BF.R().matrix();
-  if (force_[0]) {
-    Vec3 p_B = defaultPoint_B_;
-    if (point_[0]) {
-      const Transform X_GP = tree.getBodyTransform(s, pointFrame_.body) * pointFrame_.X_BF;
-      p_B = tree.getBodyTransform(s, body_).inverse() * (X_GP * evaluate(point_, t));
-    }
-    tree.addInStationForce(s, body_, p_B, R_GE * evaluate(force_, t), f.bodyForces_G);
-  }
-  if (torque_[0]) tree.addInBodyTorque(s, body_, R_GE * evaluate(torque_, t), f.bodyForces_G);
+  if (force_[0])
+    tree.addInStationForce(s, body_, calcPointOnBody(tree, s), calcForceInGround(tree, s), f.bodyForces_G);
+  if (torque_[0]) tree.addInBodyTorque(s, body_, calcTorqueInGround(tree, s), f.bodyForces_G);
 }
 
 // Actuators ----------------------------------------------------------------------------------------------
 CoordinateActuatorElement::CoordinateActuatorElement(std::string name, ControlRange range,
                                                      MobilitySlot slot, double optimalForce)
     : ControlledElement(std::move(name), range), slot_(slot), optimalForce_(optimalForce) {}
+
+double CoordinateActuatorElement::calcSpeed(const MultibodyTree& tree, const State& s) const {
+  return s.getU()[uIndex(tree, slot_)];
+}
 
 void CoordinateActuatorElement::calcForces(const MultibodyTree& tree, const State& s,
                                            ForceAccumulator& f) const {
@@ -163,6 +204,14 @@ PointActuatorElement::PointActuatorElement(std::string name, ControlRange range,
                                            bool forceIsGlobal, double optimalForce)
     : ControlledElement(std::move(name), range), body_(body), point_(point), direction_(unitDirection),
       pointIsGlobal_(pointIsGlobal), forceIsGlobal_(forceIsGlobal), optimalForce_(optimalForce) {}
+
+double PointActuatorElement::calcSpeed(const MultibodyTree& tree, const State& s) const {
+  // The point's velocity along the force direction (OpenSim's PointActuator speed).
+  const Transform& X_GB = tree.getBodyTransform(s, body_);
+  const Vec3 direction_G = forceIsGlobal_ ? direction_ : Vec3(X_GB.R() * direction_);
+  const Vec3 p_B = pointIsGlobal_ ? Vec3(X_GB.inverse() * point_) : point_;
+  return tree.findStationVelocityInGround(s, body_, p_B).dot(direction_G);
+}
 
 void PointActuatorElement::calcForces(const MultibodyTree& tree, const State& s, ForceAccumulator& f) const {
   const Transform& X_GB = tree.getBodyTransform(s, body_);
@@ -176,6 +225,14 @@ TorqueActuatorElement::TorqueActuatorElement(std::string name, ControlRange rang
                                              const Vec3& unitAxis, bool torqueIsGlobal, double optimalForce)
     : ControlledElement(std::move(name), range), bodyA_(bodyA), bodyB_(bodyB), axis_(unitAxis),
       torqueIsGlobal_(torqueIsGlobal), optimalForce_(optimalForce) {}
+
+double TorqueActuatorElement::calcSpeed(const MultibodyTree& tree, const State& s) const {
+  // Body A's angular velocity relative to B about the axis (OpenSim's TorqueActuator speed).
+  const Vec3 axis_G = torqueIsGlobal_ ? axis_ : Vec3(tree.getBodyTransform(s, bodyA_).R() * axis_);
+  const Vec3 w_A = tree.getBodyVelocity(s, bodyA_).head<3>();
+  const Vec3 w_B = tree.getBodyVelocity(s, bodyB_).head<3>();
+  return (w_A - w_B).dot(axis_G);
+}
 
 void TorqueActuatorElement::calcForces(const MultibodyTree& tree, const State& s, ForceAccumulator& f) const {
   const Vec3 torque = optimalForce_ * getControl(s) * axis_;

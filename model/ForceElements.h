@@ -25,6 +25,8 @@ class GeneralizedSpringElement final : public ForceElement {
                            double viscosity);
   void calcForces(const MultibodyTree& tree, const State& s, ForceAccumulator& f) const override;
   double calcPotentialEnergy(const MultibodyTree& tree, const State& s) const override;
+  /// tau at s (Velocity stage).
+  double calcGeneralizedForce(const MultibodyTree& tree, const State& s) const;
 
  private:
   MobilitySlot slot_;
@@ -44,6 +46,8 @@ class CoordinateLimitElement final : public ForceElement {
   /// The elastic part's stored energy (exact integral of the ramped spring).
   double calcPotentialEnergy(const MultibodyTree& tree, const State& s) const override;
   double calcLimitForce(double q, double u) const;
+  /// tau at s (Velocity stage).
+  double calcGeneralizedForce(const MultibodyTree& tree, const State& s) const;
 
  private:
   MobilitySlot slot_;
@@ -64,17 +68,22 @@ class BushingElement final : public ForceElement {
                  const Transform& X_B2M, Parameters p);
   void calcForces(const MultibodyTree& tree, const State& s, ForceAccumulator& f) const override;
   double calcPotentialEnergy(const MultibodyTree& tree, const State& s) const override;
+  /// The spatial forces on body 1 and body 2 about their origins, in G (Velocity stage).
+  void calcBodyForces(const MultibodyTree& tree, const State& s, SpatialVec& F_GB1,
+                      SpatialVec& F_GB2) const;
 
  private:
+  /// The torque and the force on body 2 at Mo, in G (their opposites act on body 1).
+  void calcLoads(const MultibodyTree& tree, const State& s, Vec3& torque_G, Vec3& force_G) const;
   BodyIndex body1_, body2_;
   Transform X_B1F_, X_B2M_;
   Parameters p_;
 };
 
-/// Force, point and torque as functions of time (PrescribedForce, ExternalForce).
-/// The force and torque are expressed in frame E (on body `forceBody`, ground for
-/// global); the point in frame P (on `pointBody`); either function triple may be
-/// absent (point: the applied frame's origin; torque: none).
+/// Force, point and torque as functions of time (PrescribedForce, ExternalForce),
+/// applied to frame A (X_BA on body B). The force and torque are expressed in frame
+/// E (ground for global); the point in frame P; either function triple may be
+/// absent (point: A's origin; torque: none).
 class PrescribedForceElement final : public ForceElement {
  public:
   using Triple = std::array<std::shared_ptr<const Function>, 3>;
@@ -82,15 +91,25 @@ class PrescribedForceElement final : public ForceElement {
     BodyIndex body;
     Transform X_BF;  ///< the frame in which the vector is given, on `body`
   };
-  PrescribedForceElement(std::string name, BodyIndex appliedBody, const Vec3& defaultPoint_B,
-                         Placement forceFrame, Placement pointFrame, Triple force, Triple point,
-                         Triple torque);
+  PrescribedForceElement(std::string name, Placement appliedFrame, Placement forceFrame,
+                         Placement pointFrame, Triple force, Triple point, Triple torque);
   void calcForces(const MultibodyTree& tree, const State& s, ForceAccumulator& f) const override;
+
+  // What ForceReporter records (Position stage).
+  bool hasForce() const { return force_[0] != nullptr; }
+  bool hasPoint() const { return point_[0] != nullptr; }
+  bool hasTorque() const { return torque_[0] != nullptr; }
+  Vec3 calcForceInGround(const MultibodyTree& tree, const State& s) const;
+  Vec3 calcTorqueInGround(const MultibodyTree& tree, const State& s) const;
+  /// The application point measured from A's origin, in A.
+  Vec3 calcPointInAppliedFrame(const MultibodyTree& tree, const State& s) const;
 
  private:
   static Vec3 evaluate(const Triple& functions, double t);
+  Vec3 calcPointOnBody(const MultibodyTree& tree, const State& s) const;  ///< p_BS
+  Mat33 calcR_GE(const MultibodyTree& tree, const State& s) const;
   BodyIndex body_;
-  Vec3 defaultPoint_B_;
+  Transform X_BA_;
   Placement forceFrame_, pointFrame_;
   Triple force_, point_, torque_;
 };
@@ -101,6 +120,10 @@ class CoordinateActuatorElement final : public ControlledElement {
   CoordinateActuatorElement(std::string name, ControlRange range, MobilitySlot slot,
                             double optimalForce);
   void calcForces(const MultibodyTree& tree, const State& s, ForceAccumulator& f) const override;
+  /// The scalar force (optimal_force * control; Velocity stage).
+  double calcActuation(const State& s) const { return optimalForce_ * getControl(s); }
+  /// The speed conjugate to it: actuation * speed is the power delivered (Velocity stage).
+  double calcSpeed(const MultibodyTree& tree, const State& s) const;
 
  private:
   MobilitySlot slot_;
@@ -113,6 +136,10 @@ class PointActuatorElement final : public ControlledElement {
   PointActuatorElement(std::string name, ControlRange range, BodyIndex body, const Vec3& point, bool pointIsGlobal,
                        const Vec3& unitDirection, bool forceIsGlobal, double optimalForce);
   void calcForces(const MultibodyTree& tree, const State& s, ForceAccumulator& f) const override;
+  /// The scalar force (optimal_force * control; Velocity stage).
+  double calcActuation(const State& s) const { return optimalForce_ * getControl(s); }
+  /// The speed conjugate to it: actuation * speed is the power delivered (Velocity stage).
+  double calcSpeed(const MultibodyTree& tree, const State& s) const;
 
  private:
   BodyIndex body_;
@@ -127,6 +154,10 @@ class TorqueActuatorElement final : public ControlledElement {
   TorqueActuatorElement(std::string name, ControlRange range, BodyIndex bodyA, BodyIndex bodyB, const Vec3& unitAxis,
                         bool torqueIsGlobal, double optimalForce);
   void calcForces(const MultibodyTree& tree, const State& s, ForceAccumulator& f) const override;
+  /// The scalar force (optimal_force * control; Velocity stage).
+  double calcActuation(const State& s) const { return optimalForce_ * getControl(s); }
+  /// The speed conjugate to it: actuation * speed is the power delivered (Velocity stage).
+  double calcSpeed(const MultibodyTree& tree, const State& s) const;
 
  private:
   BodyIndex bodyA_, bodyB_;

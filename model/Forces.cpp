@@ -1,12 +1,14 @@
 #include "model/Forces.h"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "engine/forces/TwoPointLinearSpring.h"
 #include "engine/math/GCVSpline.h"
 #include "engine/math/PiecewiseLinearFunction.h"
 #include "model/ForceElements.h"
 #include "model/Frames.h"
+#include "model/Model.h"
 
 namespace sinew::model {
 namespace {
@@ -27,10 +29,52 @@ void requireSocket(const Component& c, int property, const char* what = "no fram
   if (c.getProperty(property).getString().empty()) c.failProperty(c.getProperty(property).getName(), what);
 }
 
+/// The last segment of a socket path: "/bodyset/b" -> "b" (OpenSim labels use frame names).
+std::string frameName(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+/// Labels <prefix><axis> for axis X, Y, Z (or the given three suffixes).
+void appendXYZ(std::vector<std::string>& labels, const std::string& prefix,
+               const char* const (&axes)[3] = {"X", "Y", "Z"}) {
+  for (const char* axis : axes) labels.push_back(prefix + axis);
+}
+
+void appendVec3(std::vector<double>& values, const Vec3& v) {
+  values.insert(values.end(), v.data(), v.data() + 3);
+}
+
 }  // namespace
 
 Force::Force(std::string name) : Component(std::move(name)) {
   appliesForce_ = addProperty(Property::makeBool("appliesForce", true, "Whether the force is applied"));
+}
+
+void Force::getRecordValues(const State&, std::vector<double>&) const {}
+
+const Force::ElementBinding& Force::requireElements(const char* caller, const State& s, Stage stage) const {
+  const ElementBinding& b = elements_.value;
+  if (!b.build)
+    throw std::logic_error(describe() + "::" + caller + ": not part of a built model; call Model::initSystem() first");
+  try {  // names the force only on failure: the check runs at every recorded step
+    b.build->requireCurrent(caller, s);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(describe() + ": " + e.what());
+  } catch (const std::logic_error& e) {
+    throw std::logic_error(describe() + ": " + e.what());
+  }
+  b.build->system->realize(s, stage);
+  return b;
+}
+
+const ForceElement& Force::requireElement(const char* caller, const State& s, int i) const {
+  const ElementBinding& b = requireElements(caller, s);
+  if (i < 0 || i >= static_cast<int>(b.elements.size()))
+    throw std::logic_error(describe() + "::" + caller + ": no engine element " + std::to_string(i) +
+                           " in this build (it has " + std::to_string(b.elements.size()) +
+                           "; appliesForce is " + (getAppliesForce() ? "true" : "false") + ")");
+  return *b.elements[size_t(i)];
 }
 
 // PointToPointSpring -------------------------------------------------------------------------------
@@ -65,9 +109,36 @@ void PointToPointSpring::validate() const {
 void PointToPointSpring::addToSystem(BuildContext& context) const {
   const FrameOnBody b1 = context.resolveFrame(*this, "socket_body1");
   const FrameOnBody b2 = context.resolveFrame(*this, "socket_body2");
-  context.system().addForce<TwoPointLinearSpring>(b1.body, Vec3(b1.X_BF * getVec3(point1_)), b2.body,
-                                                  Vec3(b2.X_BF * getVec3(point2_)), getDouble(stiffness_),
-                                                  getDouble(restLength_), getName());
+  context.recordElement(*this, context.system().addForce<TwoPointLinearSpring>(
+                                   b1.body, Vec3(b1.X_BF * getVec3(point1_)), b2.body,
+                                   Vec3(b2.X_BF * getVec3(point2_)), getDouble(stiffness_),
+                                   getDouble(restLength_), getName()));
+}
+std::vector<std::string> PointToPointSpring::getRecordLabels() const {
+  std::vector<std::string> labels;
+  for (int body : {body1_, body2_}) {
+    const std::string prefix = getName() + "." + frameName(getString(body)) + ".";
+    appendXYZ(labels, prefix + "force.");
+    appendXYZ(labels, prefix + "point.");
+  }
+  return labels;
+}
+void PointToPointSpring::getRecordValues(const State& s, std::vector<double>& values) const {
+  const auto& spring = boundElement<TwoPointLinearSpring>("getRecordValues", s);
+  const MultibodyTree& tree = requireElements("getRecordValues", s).build->system->getTree();
+  const Vec3 p1_G = tree.findStationLocationInGround(s, spring.getBody1(), spring.getStation1());
+  const Vec3 p2_G = tree.findStationLocationInGround(s, spring.getBody2(), spring.getStation2());
+  const Vec3 d = p2_G - p1_G;
+  const double length = d.norm();
+  // The force on body 1 pulls it toward body 2 when stretched (TwoPointLinearSpring).
+  Vec3 f1 = length > 0 ? Vec3(spring.getStiffness() * (length - spring.getRestLength()) * d / length)
+                       : Vec3::Zero();
+  Vec3 f2 = -f1;
+  if (spring.getBody1() == spring.getBody2()) f1 = f2 = Vec3::Zero();  // the net on one body
+  appendVec3(values, f1);
+  appendVec3(values, p1_G);
+  appendVec3(values, f2);
+  appendVec3(values, p2_G);
 }
 
 // SpringGeneralizedForce ---------------------------------------------------------------------------
@@ -86,9 +157,14 @@ void SpringGeneralizedForce::validate() const {
 }
 void SpringGeneralizedForce::addToSystem(BuildContext& context) const {
   const CoordinateSlot& slot = requireRateCoordinate(context, *this, "coordinate", getString(coordinate_));
-  context.system().addForce<GeneralizedSpringElement>(getName(), MobilitySlot{slot.body, slot.whichQ},
-                                                      getDouble(stiffness_), getDouble(restLength_),
-                                                      getDouble(viscosity_));
+  context.recordElement(*this, context.system().addForce<GeneralizedSpringElement>(
+                                   getName(), MobilitySlot{slot.body, slot.whichQ}, getDouble(stiffness_),
+                                   getDouble(restLength_), getDouble(viscosity_)));
+}
+std::vector<std::string> SpringGeneralizedForce::getRecordLabels() const { return {getName() + "_Force"}; }
+void SpringGeneralizedForce::getRecordValues(const State& s, std::vector<double>& values) const {
+  const auto& e = boundElement<GeneralizedSpringElement>("getRecordValues", s);
+  values.push_back(e.calcGeneralizedForce(requireElements("getRecordValues", s).build->system->getTree(), s));
 }
 
 // BushingForce --------------------------------------------------------------------------------------
@@ -123,9 +199,27 @@ void BushingForce::validate() const {
 void BushingForce::addToSystem(BuildContext& context) const {
   const FrameOnBody f1 = context.resolveFrame(*this, "socket_frame1", &getProperty(frames_));
   const FrameOnBody f2 = context.resolveFrame(*this, "socket_frame2", &getProperty(frames_));
-  context.system().addForce<BushingElement>(
+  context.recordElement(*this, context.system().addForce<BushingElement>(
       getName(), f1.body, f1.X_BF, f2.body, f2.X_BF,
-      BushingElement::Parameters{getVec3(rotK_), getVec3(transK_), getVec3(rotC_), getVec3(transC_)});
+      BushingElement::Parameters{getVec3(rotK_), getVec3(transK_), getVec3(rotC_), getVec3(transC_)}));
+}
+std::vector<std::string> BushingForce::getRecordLabels() const {
+  std::vector<std::string> labels;
+  for (int frame : {frame1_, frame2_}) {
+    const std::string prefix = getName() + "." + frameName(getString(frame)) + ".";
+    appendXYZ(labels, prefix + "force.");
+    appendXYZ(labels, prefix + "torque.");
+  }
+  return labels;
+}
+void BushingForce::getRecordValues(const State& s, std::vector<double>& values) const {
+  const auto& e = boundElement<BushingElement>("getRecordValues", s);
+  SpatialVec F1, F2;
+  e.calcBodyForces(requireElements("getRecordValues", s).build->system->getTree(), s, F1, F2);
+  for (const SpatialVec* F : {&F1, &F2}) {
+    appendVec3(values, F->tail<3>());
+    appendVec3(values, F->head<3>());
+  }
 }
 
 // CoordinateLimitForce --------------------------------------------------------------------------------
@@ -170,7 +264,15 @@ void CoordinateLimitForce::addToSystem(BuildContext& context) const {
   const CoordinateLimitElement::Parameters p{w * getDouble(upper_),   getDouble(upperK_) / w,
                                              w * getDouble(lower_),   getDouble(lowerK_) / w,
                                              getDouble(damping_) / w, w * getDouble(transition_)};
-  context.system().addForce<CoordinateLimitElement>(getName(), MobilitySlot{slot.body, slot.whichQ}, p);
+  context.recordElement(*this, context.system().addForce<CoordinateLimitElement>(
+                                   getName(), MobilitySlot{slot.body, slot.whichQ}, p));
+}
+std::vector<std::string> CoordinateLimitForce::getRecordLabels() const { return {getName(), "PotentialEnergy"}; }
+void CoordinateLimitForce::getRecordValues(const State& s, std::vector<double>& values) const {
+  const auto& e = boundElement<CoordinateLimitElement>("getRecordValues", s);
+  const MultibodyTree& tree = requireElements("getRecordValues", s).build->system->getTree();
+  values.push_back(e.calcGeneralizedForce(tree, s));
+  values.push_back(e.calcPotentialEnergy(tree, s));
 }
 
 // PrescribedForce ---------------------------------------------------------------------------------------
@@ -232,10 +334,29 @@ void PrescribedForce::addToSystem(BuildContext& context) const {
   const FrameOnBody frame = context.resolveFrame(*this, "socket_frame");
   const PrescribedForceElement::Placement global{kGround, Transform()};
   const PrescribedForceElement::Placement local{frame.body, frame.X_BF};
-  context.system().addForce<PrescribedForceElement>(
-      getName(), frame.body, frame.X_BF.p(), getBool(forceIsGlobal_) ? global : local,
+  context.recordElement(*this, context.system().addForce<PrescribedForceElement>(
+      getName(), local, getBool(forceIsGlobal_) ? global : local,
       getBool(pointIsGlobal_) ? global : local, makeTriple(*this, getProperty(force_)),
-      makeTriple(*this, getProperty(point_)), makeTriple(*this, getProperty(torque_)));
+      makeTriple(*this, getProperty(point_)), makeTriple(*this, getProperty(torque_))));
+}
+// OpenSim 4: the force and torque in ground, the point in the frame; point columns
+// only with a force (OpenSim would label them without values).
+std::vector<std::string> PrescribedForce::getRecordLabels() const {
+  const bool force = getProperty(force_).getListSize() == 3, point = getProperty(point_).getListSize() == 3;
+  const std::string prefix =
+      (getBool(forceIsGlobal_) ? std::string("ground") : frameName(getString(frame_))) + "_" + getName() + "_";
+  std::vector<std::string> labels;
+  if (force) appendXYZ(labels, prefix, {"fx", "fy", "fz"});
+  if (force && point) appendXYZ(labels, prefix, {"px", "py", "pz"});
+  if (getProperty(torque_).getListSize() == 3) appendXYZ(labels, prefix, {"torque_x", "torque_y", "torque_z"});
+  return labels;
+}
+void PrescribedForce::getRecordValues(const State& s, std::vector<double>& values) const {
+  const auto& e = boundElement<PrescribedForceElement>("getRecordValues", s);
+  const MultibodyTree& tree = requireElements("getRecordValues", s).build->system->getTree();
+  if (e.hasForce()) appendVec3(values, e.calcForceInGround(tree, s));
+  if (e.hasForce() && e.hasPoint()) appendVec3(values, e.calcPointInAppliedFrame(tree, s));
+  if (e.hasTorque()) appendVec3(values, e.calcTorqueInGround(tree, s));
 }
 
 // ExternalForce -------------------------------------------------------------------------------------------
@@ -302,12 +423,30 @@ void ExternalForce::addToSystem(BuildContext& context) const {
   const BodyIndex body = context.findBody(*this, "applied_to_body", getString(appliedTo_));
   const BodyIndex forceIn = context.findBody(*this, "force_expressed_in_body", getString(forceIn_));
   const BodyIndex pointIn = context.findBody(*this, "point_expressed_in_body", getString(pointIn_));
-  context.system().addForce<PrescribedForceElement>(
-      getName(), body, Vec3::Zero(), PrescribedForceElement::Placement{forceIn, Transform()},
+  context.recordElement(*this, context.system().addForce<PrescribedForceElement>(
+      getName(), PrescribedForceElement::Placement{body, Transform()},
+      PrescribedForceElement::Placement{forceIn, Transform()},
       PrescribedForceElement::Placement{pointIn, Transform()},
       columnTriple(*this, "force_identifier", data_, getString(forceId_)),
       columnTriple(*this, "point_identifier", data_, getString(pointId_)),
-      columnTriple(*this, "torque_identifier", data_, getString(torqueId_)));
+      columnTriple(*this, "torque_identifier", data_, getString(torqueId_))));
+}
+// OpenSim 4: the force and torque in ground, the point in the applied body.
+std::vector<std::string> ExternalForce::getRecordLabels() const {
+  const bool force = !getString(forceId_).empty();
+  const std::string prefix = getString(appliedTo_) + "_" + getName() + "_";
+  std::vector<std::string> labels;
+  if (force) appendXYZ(labels, prefix, {"Fx", "Fy", "Fz"});
+  if (force && !getString(pointId_).empty()) appendXYZ(labels, prefix, {"px", "py", "pz"});
+  if (!getString(torqueId_).empty()) appendXYZ(labels, prefix, {"Tx", "Ty", "Tz"});
+  return labels;
+}
+void ExternalForce::getRecordValues(const State& s, std::vector<double>& values) const {
+  const auto& e = boundElement<PrescribedForceElement>("getRecordValues", s);
+  const MultibodyTree& tree = requireElements("getRecordValues", s).build->system->getTree();
+  if (e.hasForce()) appendVec3(values, e.calcForceInGround(tree, s));
+  if (e.hasForce() && e.hasPoint()) appendVec3(values, e.calcPointInAppliedFrame(tree, s));
+  if (e.hasTorque()) appendVec3(values, e.calcTorqueInGround(tree, s));
 }
 
 }  // namespace sinew::model

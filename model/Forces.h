@@ -23,22 +23,62 @@
 //                          point_identifier, torque_identifier, data_source_name;
 //                          data columns <identifier>x|y|z, interpolated (GCVSpline,
 //                          degree 5, as OpenSim; piecewise linear under 6 rows)
+// ForceReporter columns (OpenSim 4's labels; forces and torques in ground):
+//   PointToPointSpring     <name>.<body>.force.X|Y|Z, <name>.<body>.point.X|Y|Z per body
+//   SpringGeneralizedForce <name>_Force
+//   BushingForce           <name>.<frame>.force.X|Y|Z, .torque.X|Y|Z per frame: the
+//                          spatial force on the frame's body about its origin
+//   CoordinateLimitForce   <name>, PotentialEnergy
+//   PrescribedForce        <frame or "ground" if forceIsGlobal>_<name>_fx|fy|fz, _px|py|pz
+//                          (the point in the frame), _torque_x|y|z
+//   ExternalForce          <applied_to_body>_<name>_Fx|Fy|Fz, _px|py|pz (the point in
+//                          the applied body), _Tx|Ty|Tz
 #include "model/BuildContext.h"
 #include "model/Functions.h"
 
 namespace sinew::model {
+
+struct ModelBuild;
 
 class Force : public Component {
  public:
   const char* category() const override { return "Force"; }
   bool getAppliesForce() const { return getBool(appliesForce_); }
   void setAppliesForce(bool a) { setBool(appliesForce_, a); }
-  /// Adds the engine force element(s).
+  /// Adds the engine force element(s) (recording each with BuildContext::recordElement).
   virtual void addToSystem(BuildContext& context) const = 0;
+
+  // Reporting (ForceReporter; OpenSim's Force::getRecordLabels/getRecordValues) ------
+  /// The column labels of the values this force reports (none by default).
+  virtual std::vector<std::string> getRecordLabels() const { return {}; }
+  /// Appends one value per record label (after Model::initSystem(); realizes s to
+  /// Dynamics). Allocates nothing when appendTo has the capacity.
+  virtual void getRecordValues(const State& s, std::vector<double>& appendTo) const;
+
+  /// What Model::initSystem() binds (internal): the build and the engine elements
+  /// this force added, in the order it recorded them.
+  struct ElementBinding {
+    std::shared_ptr<const ModelBuild> build;
+    std::vector<const ForceElement*> elements;
+  };
+  void bindElements(ElementBinding b) const { elements_.value = std::move(b); }
 
  protected:
   explicit Force(std::string name);
+  /// The binding, checked against s (throws std::logic_error when the model was
+  /// never built, changed since, or s is another build's); realizes s to `stage`.
+  const ElementBinding& requireElements(const char* caller, const State& s,
+                                        Stage stage = Stage::Dynamics) const;
+  /// Element `i` of this force as E (throws std::logic_error when absent).
+  template <class E>
+  const E& boundElement(const char* caller, const State& s, int i = 0) const {
+    return static_cast<const E&>(requireElement(caller, s, i));
+  }
   int appliesForce_;
+
+ private:
+  const ForceElement& requireElement(const char* caller, const State& s, int i) const;
+  mutable NotCopied<ElementBinding> elements_;
 };
 
 class PointToPointSpring final : public ComponentBase<PointToPointSpring, Force> {
@@ -49,6 +89,8 @@ class PointToPointSpring final : public ComponentBase<PointToPointSpring, Force>
   const char* typeName() const override { return "PointToPointSpring"; }
   void validate() const override;
   void addToSystem(BuildContext& context) const override;
+  std::vector<std::string> getRecordLabels() const override;
+  void getRecordValues(const State& s, std::vector<double>& appendTo) const override;
 
  private:
   int body1_, body2_, point1_, point2_, stiffness_, restLength_;
@@ -63,6 +105,8 @@ class SpringGeneralizedForce final : public ComponentBase<SpringGeneralizedForce
   void setViscosity(double c) { setDouble(viscosity_, c); }
   void validate() const override;
   void addToSystem(BuildContext& context) const override;
+  std::vector<std::string> getRecordLabels() const override;
+  void getRecordValues(const State& s, std::vector<double>& appendTo) const override;
 
  private:
   int coordinate_, stiffness_, restLength_, viscosity_;
@@ -77,6 +121,8 @@ class BushingForce final : public ComponentBase<BushingForce, Force> {
   const char* typeName() const override { return "BushingForce"; }
   void validate() const override;
   void addToSystem(BuildContext& context) const override;
+  std::vector<std::string> getRecordLabels() const override;
+  void getRecordValues(const State& s, std::vector<double>& appendTo) const override;
 
  private:
   int frame1_, frame2_, frames_, rotK_, transK_, rotC_, transC_;
@@ -91,6 +137,8 @@ class CoordinateLimitForce final : public ComponentBase<CoordinateLimitForce, Fo
   const char* typeName() const override { return "CoordinateLimitForce"; }
   void validate() const override;
   void addToSystem(BuildContext& context) const override;
+  std::vector<std::string> getRecordLabels() const override;
+  void getRecordValues(const State& s, std::vector<double>& appendTo) const override;
 
  private:
   int coordinate_, upperK_, upper_, lowerK_, lower_, damping_, transition_, dissipation_;
@@ -111,6 +159,8 @@ class PrescribedForce final : public ComponentBase<PrescribedForce, Force> {
   void setForceIsGlobal(bool g) { setBool(forceIsGlobal_, g); }
   void validate() const override;
   void addToSystem(BuildContext& context) const override;
+  std::vector<std::string> getRecordLabels() const override;
+  void getRecordValues(const State& s, std::vector<double>& appendTo) const override;
 
  private:
   int frame_, pointIsGlobal_, forceIsGlobal_, force_, point_, torque_;
@@ -149,6 +199,8 @@ class ExternalForce final : public ComponentBase<ExternalForce, Force> {
   const DataTable& getData() const { return data_; }
   void validate() const override;
   void addToSystem(BuildContext& context) const override;
+  std::vector<std::string> getRecordLabels() const override;
+  void getRecordValues(const State& s, std::vector<double>& appendTo) const override;
 
  private:
   int appliedTo_, forceIn_, pointIn_, forceId_, pointId_, torqueId_, dataSource_;

@@ -51,6 +51,16 @@ class Joint : public Component {
   /// The engine mobilizer; coordinate i of the joint is q i of the mobilizer.
   /// Throws std::invalid_argument naming the joint.
   virtual Mobilizer createMobilizer() const = 0;
+  /// The mobilizer and the rotation R_FJ of its frames: it moves M R_FJ relative
+  /// to F R_FJ, which is the same motion of the child when the mobilizer is the
+  /// joint's motion expressed in the rotated frames. Identity but for a CustomJoint
+  /// that is a plain pin or slider (which then runs on the faster Pin / Slider
+  /// kernels).
+  struct PlacedMobilizer {
+    Mobilizer mobilizer;
+    Rotation R_FJ;
+  };
+  virtual PlacedMobilizer createPlacedMobilizer() const { return {createMobilizer(), Rotation()}; }
   /// Sockets set, coordinate count right, coordinate names unique.
   void validate() const override;
 

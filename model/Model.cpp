@@ -10,6 +10,7 @@
 #include "engine/constraints/PrescribedMotionConstraint.h"
 #include "engine/forces/Gravity.h"
 #include "model/ForceElements.h"
+#include "model/analyses/Analysis.h"
 
 namespace sinew::model {
 
@@ -34,6 +35,7 @@ Model::Model() : ComponentBase(std::string()) {
   assemblyAccuracy_ = addProperty(Property::makeDouble("assembly_accuracy", 1e-9));
   bodySet_ = addProperty(Property::makeObjectList("bodyset", "Body", {}, "BodySet"));
   jointSet_ = addProperty(Property::makeObjectList("jointset", "Joint", {}, "JointSet"));
+  controllerSet_ = addProperty(Property::makeObjectList("controllerset", "Controller", {}, "ControllerSet"));
   constraintSet_ = addProperty(Property::makeObjectList("constraintset", "Constraint", {}, "ConstraintSet"));
   forceSet_ = addProperty(Property::makeObjectList("forceset", "Force", {}, "ForceSet"));
   markerSet_ = addProperty(Property::makeObjectList("markerset", "Marker", {}, "MarkerSet"));
@@ -77,6 +79,19 @@ Force& Model::addForceImpl(std::unique_ptr<Force> force) {
   if (!force) fail("addForce: null force");
   markStructureChanged("added force '" + force->getName() + "'");
   return static_cast<Force&>(updProperty(forceSet_).appendToList(std::move(force)));
+}
+Controller& Model::addControllerImpl(std::unique_ptr<Controller> controller) {
+  if (!controller) fail("addController: null controller");
+  markStructureChanged("added controller '" + controller->getName() + "'");
+  return static_cast<Controller&>(updProperty(controllerSet_).appendToList(std::move(controller)));
+}
+Analysis& Model::addAnalysisImpl(std::unique_ptr<Analysis> analysis) {
+  return analyses_.add(std::move(analysis), *this);
+}
+Analysis& Model::updAnalysis(int i) {
+  Analysis& a = analyses_.at(i);
+  a.setModel(*this);
+  return a;
 }
 Marker& Model::addMarker(std::unique_ptr<Marker> marker) {
   if (!marker) fail("addMarker: null marker");
@@ -201,6 +216,19 @@ const Marker& Model::getMarker(int i) const { return pick(*this, collect<Marker>
 const Marker& Model::getMarker(std::string_view name) const {
   return pickNamed(*this, collect<Marker>(markerSet_, "Marker"), name, "marker");
 }
+int Model::getNumControllers() const {
+  return static_cast<int>(collect<Controller>(controllerSet_, "Controller").size());
+}
+const Controller& Model::getController(int i) const {
+  return pick(*this, collect<Controller>(controllerSet_, "Controller"), i, "controller");
+}
+Controller& Model::updController(int i) { return const_cast<Controller&>(std::as_const(*this).getController(i)); }
+const Controller& Model::getController(std::string_view name) const {
+  return pickNamed(*this, collect<Controller>(controllerSet_, "Controller"), name, "controller");
+}
+Controller& Model::updController(std::string_view name) {
+  return const_cast<Controller&>(std::as_const(*this).getController(name));
+}
 
 namespace {
 
@@ -265,6 +293,7 @@ void Model::validate() const {
   requireUnique(asComponents(allCoordinates(collect<Joint>(jointSet_, "Joint"))), "coordinates");
   requireUnique(asComponents(collect<Force>(forceSet_, "Force")), "forces");
   requireUnique(asComponents(collect<Constraint>(constraintSet_, "Constraint")), "constraints");
+  requireUnique(asComponents(collect<Controller>(controllerSet_, "Controller")), "controllers");
 }
 
 // Building ---------------------------------------------------------------------------------------------------
@@ -368,14 +397,16 @@ State Model::initSystem() {
     for (const auto& [component, index] : context.bodies)
       if (component == pj.parent.base) parent = index;
     const auto& body = static_cast<const Body&>(*pj.child.base);
-    const Mobilizer mobilizer = joint.createMobilizer();
+    const Joint::PlacedMobilizer placed = joint.createPlacedMobilizer();
+    const Mobilizer& mobilizer = placed.mobilizer;
     if (mobilizerNq(mobilizer) != joint.getNumCoordinates())
       joint.fail("its mobilizer has " + std::to_string(mobilizerNq(mobilizer)) + " coordinates; the joint lists " +
                  std::to_string(joint.getNumCoordinates()));
+    const Transform R_FJ(placed.R_FJ, Vec3::Zero());
     BodyIndex index;
     try {
-      index = system->updTree().addBody(body.getName(), parent, pj.parent.X_BF, mobilizer, pj.child.X_BF,
-                                        body.calcMassProperties(warnings));
+      index = system->updTree().addBody(body.getName(), parent, pj.parent.X_BF * R_FJ, mobilizer,
+                                        pj.child.X_BF * R_FJ, body.calcMassProperties(warnings));
     } catch (const std::invalid_argument& e) {
       joint.fail(e.what());
     }
@@ -387,6 +418,8 @@ State Model::initSystem() {
   system->addForce<Gravity>(getGravity());
   for (const Force* f : collect<Force>(forceSet_, "Force"))
     if (f->getAppliesForce()) f->addToSystem(context);
+  for (const Controller* c : collect<Controller>(controllerSet_, "Controller"))  // after every actuator
+    if (c->isEnabled()) c->addToSystem(context);
   std::set<std::string> engineNames;
   int unnamed = 0;
   for (const Constraint* c : collect<Constraint>(constraintSet_, "Constraint")) {
@@ -454,11 +487,18 @@ State Model::initSystem() {
   }
   for (const auto& [actuator, element] : context.actuators)
     actuator->bind({build, element});
+  for (const Force* f : collect<Force>(forceSet_, "Force")) {
+    Force::ElementBinding elements{build, {}};
+    for (const auto& [owner, element] : context.forceElements)
+      if (owner == f) elements.elements.push_back(element);
+    f->bindElements(std::move(elements));
+  }
   bodyIndices_.clear();
   for (const Body* body : bodies)
     for (const auto& [component, index] : context.bodies)
       if (component == body) bodyIndices_.push_back(index);
   build_.value = build;
+  for (const auto& bound : context.whenBuilt) bound(build);
   warnings_ = std::move(warnings);
 
   // The default State: coordinates at their defaults, then assembled.

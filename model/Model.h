@@ -5,15 +5,17 @@
 //   credits, publications, length_units ("meters"), force_units ("N"),
 //   assembly_accuracy (1e-9),
 //   BodySet "bodyset", JointSet "jointset", ConstraintSet "constraintset",
-//   ForceSet "forceset", MarkerSet "markerset" (Set-form ObjectLists),
-//   components (ObjectList: Bodies, Joints, ... placed directly in the model).
-// ControllerSet, ContactGeometrySet, ProbeSet, ModelVisualPreferences and other
-// unknown elements are kept verbatim in updExtraXml().
+//   ForceSet "forceset", MarkerSet "markerset", ControllerSet "controllerset"
+//   (Set-form ObjectLists), components (ObjectList: Bodies, Joints, ... placed
+//   directly in the model).
+// ContactGeometrySet, ProbeSet, ModelVisualPreferences and other unknown
+// elements are kept verbatim in updExtraXml().
 //
 // Building: initSystem() validates every component, resolves the sockets,
 // builds a sinew::System (bodies in tree order, parent before child; gravity;
-// forces; constraints; a CoordinateLock and a CoordinateClamp per coordinate; a
-// PrescribedMotion per prescribed coordinate) and returns the default State
+// forces; the enabled controllers (model/Controllers.h); constraints; a
+// CoordinateLock and a CoordinateClamp per coordinate; a PrescribedMotion per
+// prescribed coordinate) and returns the default State
 // (coordinates at their defaults, assembled when constraints are enforced,
 // realized to Velocity). The System is immutable and shared by every State.
 // Structural changes afterwards (addBody, addJoint, addForce, ...) make the
@@ -27,10 +29,12 @@
 #include "engine/system/System.h"
 #include "model/Actuators.h"
 #include "model/Constraints.h"
+#include "model/Controllers.h"
 #include "model/CustomJoint.h"
 #include "model/Forces.h"
 #include "model/Joints.h"
 #include "model/Marker.h"
+#include "model/analyses/AnalysisList.h"
 
 namespace sinew::model {
 
@@ -82,6 +86,10 @@ class Model final : public ComponentBase<Model> {
     return static_cast<F&>(addForceImpl(std::move(force)));
   }
   Marker& addMarker(std::unique_ptr<Marker> marker);
+  template <class C>
+  C& addController(std::unique_ptr<C> controller) {
+    return static_cast<C&>(addControllerImpl(std::move(controller)));
+  }
   /// Into `components` (a Body, Joint, Force, ... directly in the model).
   Component& addComponent(std::unique_ptr<Component> component);
   /// Removes (and returns) a force or constraint by name; throws when absent.
@@ -111,6 +119,11 @@ class Model final : public ComponentBase<Model> {
   int getNumMarkers() const;
   const Marker& getMarker(int i) const;
   const Marker& getMarker(std::string_view name) const;
+  int getNumControllers() const;
+  const Controller& getController(int i) const;
+  Controller& updController(int i);
+  const Controller& getController(std::string_view name) const;
+  Controller& updController(std::string_view name);
   /// All coordinates: joints in jointset order (then `components`), each joint's in its order.
   int getNumCoordinates() const;
   const Coordinate& getCoordinate(int i) const;
@@ -123,6 +136,17 @@ class Model final : public ComponentBase<Model> {
   /// Generic access to a set, e.g. "bodyset", "forceset".
   const Property& getSet(std::string_view name) const { return getProperty(name); }
   Property& updSet(std::string_view name) { return updProperty(name); }
+
+  // Analyses (owned, run by model::Manager; OpenSim keeps them out of the model file) -
+  /// Adds an analysis and attaches it to this model; returns it.
+  template <class A>
+  A& addAnalysis(std::unique_ptr<A> analysis) {
+    return static_cast<A&>(addAnalysisImpl(std::move(analysis)));
+  }
+  int getNumAnalyses() const { return analyses_.size(); }
+  const Analysis& getAnalysis(int i) const { return analyses_.at(i); }
+  /// Also re-attaches it to this model (copies and moves of a Model detach them).
+  Analysis& updAnalysis(int i);
 
   // Building ------------------------------------------------------------------------
   /// Validates, builds the System and returns the default State. Throws
@@ -147,15 +171,20 @@ class Model final : public ComponentBase<Model> {
   Joint& addJointImpl(std::unique_ptr<Joint> joint);
   Constraint& addConstraintImpl(std::unique_ptr<Constraint> constraint);
   Force& addForceImpl(std::unique_ptr<Force> force);
+  Controller& addControllerImpl(std::unique_ptr<Controller> controller);
   void markStructureChanged(const std::string& reason);
+  Analysis& addAnalysisImpl(std::unique_ptr<Analysis> analysis);
+  friend class Manager;  // runs the analyses of a const Model (model/Manager.h)
   template <class T>
   std::vector<const T*> collect(int setProperty, std::string_view category) const;
 
   int ground_, gravity_, credits_, publications_, lengthUnits_, forceUnits_, assemblyAccuracy_,
       bodySet_, jointSet_, constraintSet_, forceSet_, markerSet_, components_;
+  int controllerSet_ = -1;
   NotCopied<std::shared_ptr<ModelBuild>> build_;
   std::vector<std::string> warnings_;
   std::vector<BodyIndex> bodyIndices_;   // per getBody(i), after a build
+  AnalysisList analyses_;
 };
 
 }  // namespace sinew::model

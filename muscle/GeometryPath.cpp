@@ -19,29 +19,38 @@ GeometryPath::GeometryPath(const MultibodyTree& tree, std::vector<PathPoint> poi
   }
 }
 
+void GeometryPath::resolveCoordinates(const MultibodyTree& tree) {
+  for (PathPoint& point : points_) point.resolveCoordinates(tree);
+}
+
 PathWorkspace GeometryPath::makeWorkspace(const MultibodyTree& tree) const {
+  return makeWorkspace(tree.getNumBodies(), tree.nu());
+}
+
+PathWorkspace GeometryPath::makeWorkspace(int numBodies, int nu) const {
   PathWorkspace ws;
   ws.active.assign(points_.size(), -1);
   ws.p_GS.assign(points_.size(), Vec3::Zero());
+  ws.r_GS.assign(points_.size(), Vec3::Zero());
   ws.v_GS.assign(points_.size(), Vec3::Zero());
-  ws.bodyForces_G.assign(tree.getNumBodies(), SpatialVec::Zero());
-  ws.mobilityForces = Vector::Zero(tree.nu());
-  ws.generalizedForces = Vector::Zero(tree.nu());
+  ws.bodyForces_G.assign(numBodies, SpatialVec::Zero());
+  ws.mobilityForces = Vector::Zero(nu);
+  ws.generalizedForces = Vector::Zero(nu);
   return ws;
 }
 
 void GeometryPath::findActivePoints(const MultibodyTree& tree, const State& s,
                                     PathWorkspace& ws) const {
-  s.requireStage(Stage::Position, "GeometryPath::findActivePoints");
   requireSize("GeometryPath::findActivePoints", "workspace", ws.active.size(), points_.size(),
               "make the workspace with this path's makeWorkspace()");
   ws.numActive = 0;
   for (int i = 0; i < getNumPoints(); ++i) {
     const PathPoint& point = points_[i];
     if (!point.isActive(s)) continue;
+    const Transform& X_GB = tree.getBodyTransform(s, point.getBody());
     ws.active[ws.numActive] = i;
-    ws.p_GS[ws.numActive] =
-        tree.findStationLocationInGround(s, point.getBody(), point.calcLocationInBody(s));
+    ws.r_GS[ws.numActive] = X_GB.rotate(point.calcLocationInBody(s));
+    ws.p_GS[ws.numActive] = X_GB.p() + ws.r_GS[ws.numActive];
     ++ws.numActive;
   }
 }
@@ -56,7 +65,12 @@ void GeometryPath::requireTwoActive(const PathWorkspace& ws) const {
 
 double GeometryPath::calcLength(const MultibodyTree& tree, const State& s,
                                 PathWorkspace& ws) const {
+  s.requireStage(Stage::Position, "GeometryPath::calcLength");
   findActivePoints(tree, s, ws);
+  return calcLengthOfActive(ws);
+}
+
+double GeometryPath::calcLengthOfActive(const PathWorkspace& ws) const {
   requireTwoActive(ws);
   double length = 0;
   for (int j = 1; j < ws.numActive; ++j) length += (ws.p_GS[j] - ws.p_GS[j - 1]).norm();
@@ -67,13 +81,19 @@ double GeometryPath::calcLengtheningSpeed(const MultibodyTree& tree, const State
                                           PathWorkspace& ws) const {
   s.requireStage(Stage::Velocity, "GeometryPath::calcLengtheningSpeed");
   findActivePoints(tree, s, ws);
+  return calcLengtheningSpeedOfActive(tree, s, ws);
+}
+
+double GeometryPath::calcLengtheningSpeedOfActive(const MultibodyTree& tree, const State& s,
+                                                  PathWorkspace& ws) const {
   requireTwoActive(ws);
   // v_GS = station velocity + R_GB dp_BS/dt (the point moving in its body).
   for (int j = 0; j < ws.numActive; ++j) {
     const PathPoint& point = points_[ws.active[j]];
-    const Vec3 p_BS = point.calcLocationInBody(s);
-    ws.v_GS[j] = tree.findStationVelocityInGround(s, point.getBody(), p_BS) +
-                 tree.expressVectorInGround(s, point.getBody(), point.calcVelocityInBody(s));
+    const SpatialVec& V_GB = tree.getBodyVelocity(s, point.getBody());
+    ws.v_GS[j] = V_GB.tail<3>() + V_GB.head<3>().cross(ws.r_GS[j]);
+    if (point.getKind() == PathPoint::Kind::Moving)
+      ws.v_GS[j] += tree.expressVectorInGround(s, point.getBody(), point.calcVelocityInBody(s));
   }
   double speed = 0;
   for (int j = 1; j < ws.numActive; ++j) {
@@ -86,7 +106,14 @@ double GeometryPath::calcLengtheningSpeed(const MultibodyTree& tree, const State
 
 void GeometryPath::addInTension(const MultibodyTree& tree, const State& s, double tension,
                                 PathWorkspace& ws, ForceAccumulator& forces) const {
+  s.requireStage(Stage::Position, "GeometryPath::addInTension");
   findActivePoints(tree, s, ws);
+  addInTensionOfActive(tree, s, tension, ws, forces);
+}
+
+void GeometryPath::addInTensionOfActive(const MultibodyTree& tree, const State& s,
+                                        double tension, const PathWorkspace& ws,
+                                        ForceAccumulator& forces) const {
   requireTwoActive(ws);
   for (int j = 1; j < ws.numActive; ++j) {
     const Vec3 d = ws.p_GS[j] - ws.p_GS[j - 1];
@@ -95,12 +122,16 @@ void GeometryPath::addInTension(const MultibodyTree& tree, const State& s, doubl
     const Vec3 f_G = tension * d / length;  // on the first end, toward the second
     const PathPoint& first = points_[ws.active[j - 1]];
     const PathPoint& second = points_[ws.active[j]];
-    tree.addInStationForce(s, first.getBody(), first.calcLocationInBody(s), f_G,
-                           forces.bodyForces_G);
-    tree.addInStationForce(s, second.getBody(), second.calcLocationInBody(s), -f_G,
-                           forces.bodyForces_G);
-    first.addInMovingPointForces(tree, s, f_G, forces.mobilityForces);
-    second.addInMovingPointForces(tree, s, -f_G, forces.mobilityForces);
+    SpatialVec& F_first = forces.bodyForces_G[first.getBody()];
+    SpatialVec& F_second = forces.bodyForces_G[second.getBody()];
+    F_first.head<3>() += ws.r_GS[j - 1].cross(f_G);
+    F_first.tail<3>() += f_G;
+    F_second.head<3>() -= ws.r_GS[j].cross(f_G);
+    F_second.tail<3>() -= f_G;
+    if (first.getKind() == PathPoint::Kind::Moving)
+      first.addInMovingPointForces(tree, s, f_G, forces.mobilityForces);
+    if (second.getKind() == PathPoint::Kind::Moving)
+      second.addInMovingPointForces(tree, s, -f_G, forces.mobilityForces);
   }
 }
 

@@ -18,6 +18,7 @@ struct PathWorkspace {
   std::vector<int> active;           ///< indices of the active points, in order
   int numActive = 0;
   std::vector<Vec3> p_GS;            ///< active point locations, in G
+  std::vector<Vec3> r_GS;            ///< each from its body's origin: R_GB p_BS
   std::vector<Vec3> v_GS;            ///< active point velocities, in G
   std::vector<SpatialVec> bodyForces_G;
   Vector mobilityForces;
@@ -34,8 +35,15 @@ class GeometryPath {
   int getNumPoints() const { return static_cast<int>(points_.size()); }
   const PathPoint& getPoint(int i) const { return points_.at(i); }
   PathWorkspace makeWorkspace(const MultibodyTree& tree) const;
+  /// The q and u slots of the points' coordinates from the finalized tree (for a
+  /// path made while the tree was still being built).
+  void resolveCoordinates(const MultibodyTree& tree);
+  /// The same for a tree of numBodies bodies (ground included) and nu mobilities.
+  PathWorkspace makeWorkspace(int numBodies, int nu) const;
 
-  /// Fills ws.active, ws.numActive and ws.p_GS (Position stage).
+  /// Fills ws.active, ws.numActive and ws.p_GS. Needs the tree's positions (a
+  /// force element calls it while the System realizes Position; the *OfActive
+  /// functions below likewise do not check the stage).
   void findActivePoints(const MultibodyTree& tree, const State& s, PathWorkspace& ws) const;
   /// Sum of the segment lengths (Position stage). Throws std::runtime_error
   /// when fewer than two points are active.
@@ -47,6 +55,13 @@ class GeometryPath {
   /// segment's ends pulling them together (Position stage).
   void addInTension(const MultibodyTree& tree, const State& s, double tension,
                     PathWorkspace& ws, ForceAccumulator& forces) const;
+  /// The same three on the active points ws already holds (findActivePoints at
+  /// this State's q), so one evaluation finds them once.
+  double calcLengthOfActive(const PathWorkspace& ws) const;
+  double calcLengtheningSpeedOfActive(const MultibodyTree& tree, const State& s,
+                                      PathWorkspace& ws) const;
+  void addInTensionOfActive(const MultibodyTree& tree, const State& s, double tension,
+                            const PathWorkspace& ws, ForceAccumulator& forces) const;
   /// Generalized forces of unit tension, r = -dL/du, one per mobility, in
   /// ws.generalizedForces (Position stage).
   const Vector& calcMomentArms(const MultibodyTree& tree, const State& s,

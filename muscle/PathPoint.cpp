@@ -14,7 +14,7 @@ PathCoordinate PathCoordinate::of(const MultibodyTree& tree, BodyIndex b, int wh
         << ", expected an index below nq with nq = nu";
     throw std::invalid_argument(out.str());
   }
-  return {body.qStart + which, body.uStart + which};
+  return {b, which, body.qStart + which, body.uStart + which};
 }
 
 PathPoint::PathPoint(std::string name, Kind kind, BodyIndex body, const Vec3& p_BS)
@@ -85,11 +85,19 @@ void PathPoint::requireWithin(const MultibodyTree& tree) const {
   if (body_ < 0 || body_ >= tree.getNumBodies())
     fail("body " + std::to_string(int(body_)) + " of " + std::to_string(tree.getNumBodies()));
   const auto check = [&](const PathCoordinate& c) {
-    if (c.q >= tree.nq() || c.u >= tree.nu()) fail("coordinate q" + std::to_string(c.q));
+    if (c.body < 0 || c.body >= tree.getNumBodies() || c.which < 0 ||
+        c.which >= tree.getBody(c.body).nq)
+      fail("coordinate " + std::to_string(c.which) + " of body " + std::to_string(int(c.body)));
   };
   if (kind_ == Kind::Conditional) check(rangeCoordinate_);
   for (int k = 0; k < 3; ++k)
     if (functions_[k]) check(functionCoordinates_[k]);
+}
+
+void PathPoint::resolveCoordinates(const MultibodyTree& tree) {
+  if (kind_ == Kind::Conditional) rangeCoordinate_.resolve(tree);
+  for (int k = 0; k < 3; ++k)
+    if (functions_[k]) functionCoordinates_[k].resolve(tree);
 }
 
 bool PathPoint::isActive(const State& s) const {

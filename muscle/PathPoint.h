@@ -16,11 +16,16 @@ namespace sinew {
 
 /// A scalar coordinate of the tree: its q slot and u slot, with qdot = u.
 struct PathCoordinate {
-  int q = -1;
+  BodyIndex body;
+  int which = -1;  ///< among the body's mobilizer's coordinates
+  int q = -1;      ///< q and u slots: valid once the tree is finalized (see resolve)
   int u = -1;
   /// Coordinate `which` of body b's mobilizer; throws std::invalid_argument
   /// when it is out of range or the mobilizer's qdot is not u (quaternions).
   static PathCoordinate of(const MultibodyTree& tree, BodyIndex b, int which);
+  /// Recomputes q and u from the finalized tree (a path made while the tree was
+  /// being built, as Model::initSystem does, calls it when the System is built).
+  void resolve(const MultibodyTree& tree) { *this = of(tree, body, which); }
 };
 
 class PathPoint {
@@ -49,6 +54,8 @@ class PathPoint {
   /// Throws std::invalid_argument naming the point unless its body and every
   /// coordinate it uses belong to the tree.
   void requireWithin(const MultibodyTree& tree) const;
+  /// The q and u slots of its coordinates, from the finalized tree.
+  void resolveCoordinates(const MultibodyTree& tree);
 
   /// Whether the point is part of the path at this q (Time stage or later).
   bool isActive(const State& s) const;

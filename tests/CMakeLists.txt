@@ -37,6 +37,15 @@ endforeach()
 if(TARGET sinew_osim)
   target_link_libraries(sinew_io_tests PRIVATE Sinew::osim)
 endif()
+# tests/io/test_TugOfWarExamples.cpp runs the tug-of-war examples (examples/tug_of_war)
+# as processes; the definition is on that file only.
+if(SINEW_BUILD_EXAMPLES AND TARGET sinew_io_tests)
+  set(tug_of_war_programs tug_of_war_ex1 tug_of_war_ex2 tug_of_war_ex3 tug_of_war_ex4
+                          tug_of_war_ex5 tug_of_war_ex7)
+  add_dependencies(sinew_io_tests ${tug_of_war_programs})
+  set_source_files_properties(io/test_TugOfWarExamples.cpp PROPERTIES COMPILE_DEFINITIONS
+    "SINEW_TUG_OF_WAR_BIN_DIR=\"$<TARGET_FILE_DIR:tug_of_war_ex1>\"")
+endif()
 
 # The `sinew` command: its argument parsing (apps/sinew/CommandLine.h) and the
 # command as a process.

@@ -5,7 +5,9 @@
 //   sinew info MODEL.osim
 //   sinew simulate MODEL.osim --final-time T [--accuracy A]
 //                  [--integrator rkmerson|dopri5|rk4] [--report-interval DT]
-//                  [--step H] [--states OUT.sto] [--overwrite] [--quiet]
+//                  [--step H] [--controls FILE.xml|FILE.sto | --excitation X]
+//                  [--states OUT.sto] [--overwrite] [--quiet]
+//   sinew muscles MODEL.osim [--set COORDINATE=VALUE ...] [--activation A] [--csv]
 //   sinew convert IN.osim OUT.osim [--overwrite]
 //   sinew --help | --version
 #include <optional>
@@ -13,6 +15,8 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 namespace sinew::cli {
 
@@ -21,7 +25,7 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-enum class Verb { kHelp, kVersion, kInfo, kSimulate, kConvert };
+enum class Verb { kHelp, kVersion, kInfo, kSimulate, kMuscles, kConvert };
 enum class IntegratorKind { kRungeKuttaMerson, kDormandPrince5, kRungeKutta4 };
 
 struct SimulateOptions {
@@ -34,14 +38,28 @@ struct SimulateOptions {
   /// rk4: its fixed step (default 1e-3 s); rkmerson, dopri5: the maximum step (0: none).
   double stepSize = 0;
   bool quiet = false;  ///< no progress indicator
+  /// A ControlSet (.xml) or controls table (.sto, .mot) played back by a
+  /// ControlSetController on the actuators it names.
+  std::optional<std::string> controlsPath;
+  /// Every muscle's own control (excitation; the model's controllers add to it),
+  /// in [0, 1]; exclusive with controlsPath.
+  std::optional<double> excitation;
+};
+
+struct MusclesOptions {
+  /// --set COORDINATE=VALUE in the coordinate's own units (rad or m), in order given.
+  std::vector<std::pair<std::string, double>> coordinateValues;
+  double activation = 1;  ///< in [0, 1]
+  bool csv = false;       ///< one CSV row per muscle and spanned coordinate
 };
 
 struct CommandLine {
   Verb verb = Verb::kHelp;
-  std::string modelPath;   ///< info, simulate; convert's input
+  std::string modelPath;   ///< info, simulate, muscles; convert's input
   std::string outputPath;  ///< convert's output
   bool overwrite = false;  ///< replace an existing output file
   SimulateOptions simulate;
+  MusclesOptions muscles;
 };
 
 /// Parses argv[1..]; throws UsageError naming the offending argument.

@@ -10,6 +10,7 @@ namespace sinew::cli {
 
 void runInfo(const CommandLine& line, std::FILE* out, std::FILE* err);
 void runSimulate(const CommandLine& line, std::FILE* out, std::FILE* err);
+void runMuscles(const CommandLine& line, std::FILE* out, std::FILE* err);
 void runConvert(const CommandLine& line, std::FILE* out, std::FILE* err);
 
 }  // namespace sinew::cli

@@ -48,6 +48,15 @@ State initModel(LoadedModel& loaded, const std::string& path) {
   }
 }
 
+std::vector<const model::Muscle*> musclesOf(const model::Model& m) {
+  std::vector<const model::Muscle*> muscles;
+  for (int i = 0; i < m.getNumForces(); ++i) {
+    const model::Force& f = m.getForce(i);
+    if (f.isA("Muscle") && f.getAppliesForce()) muscles.push_back(&static_cast<const model::Muscle&>(f));
+  }
+  return muscles;
+}
+
 void writeModel(const model::Model& m, const std::string& path, bool overwrite) {
   io::writeOsim(m, path, overwrite ? WriteMode::Overwrite : WriteMode::RefuseExisting);
 }

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "model/Model.h"
+#include "model/Muscles.h"
 
 namespace sinew::cli {
 
@@ -30,6 +31,9 @@ LoadedModel loadModel(const std::string& path);
 /// Model::initSystem(), with the file named in any error it throws (the model
 /// layer knows components, not files).
 State initModel(LoadedModel& loaded, const std::string& path);
+
+/// The model's muscles that apply force (those a built System simulates).
+std::vector<const model::Muscle*> musclesOf(const model::Model& m);
 
 /// Writes the model in the current .osim format; refuses an existing file
 /// unless `overwrite`.

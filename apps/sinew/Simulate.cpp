@@ -1,11 +1,15 @@
-// sinew simulate: forward simulation from the model's default state, written as a
-// .sto table with OpenSim 4.x state labels (radians), and a summary on stdout.
+// sinew simulate: forward simulation from the model's default state (muscles in
+// equilibrium), optionally driven by a controls file or a constant excitation,
+// written as a .sto table with OpenSim 4.x state labels (radians), and a summary
+// on stdout.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "apps/sinew/Commands.h"
@@ -16,6 +20,10 @@
 #include "engine/integrators/RungeKuttaMersonIntegrator.h"
 #include "engine/study/Manager.h"
 #include "io/Storage.h"
+#include "io/osim/ControlSetFile.h"
+#include "model/Controllers.h"
+#include "model/Manager.h"
+#include "model/Muscles.h"
 
 namespace sinew::cli {
 namespace {
@@ -42,52 +50,81 @@ std::unique_ptr<Integrator> makeIntegrator(const System& system, const SimulateO
   return integrator;
 }
 
-/// Where each column of the states table comes from.
-struct Column {
-  enum class Source { kQ, kU, kZ } source;
-  int index;
-};
-
-/// 4.x labels: /jointset/<joint>/<coordinate>/value and /speed, then every other
-/// state variable by its path.
-void stateColumns(const model::Model& m, const State& s, std::vector<std::string>& labels,
-                  std::vector<Column>& columns) {
-  for (int i = 0; i < m.getNumCoordinates(); ++i) {
-    const model::Coordinate& c = m.getCoordinate(i);
-    const model::Joint& j = m.getJointOfCoordinate(c);
-    const bool inJointSet = m.getSet("jointset").findListItem(j.getName()) != nullptr;
-    const std::string path =
-        (inJointSet ? "/jointset/" : "/") + j.getName() + "/" + c.getName();
-    labels.push_back(path + "/value");
-    columns.push_back({Column::Source::kQ, c.getQIndex()});
-    labels.push_back(path + "/speed");
-    columns.push_back({Column::Source::kU, c.getUIndex()});
-  }
-  for (int i = 0; i < s.nz(); ++i) {
-    const std::string& name = s.getZName(i);
-    labels.push_back(!name.empty() && name[0] == '/' ? name : "/" + name);
-    columns.push_back({Column::Source::kZ, i});
-  }
+std::string lastSegment(std::string_view path) {
+  const auto slash = path.find_last_of('/');
+  return std::string(slash == std::string_view::npos ? path : path.substr(slash + 1));
 }
 
-Storage statesTable(const model::Model& m, const State& s0, const Trajectory& trajectory) {
-  std::vector<std::string> labels;
-  std::vector<Column> columns;
-  stateColumns(m, s0, labels, columns);
-  Storage table(labels, m.getName() + "_states");
-  table.reserveRows(trajectory.size());
-  std::vector<double> row(columns.size());
-  for (int k = 0; k < trajectory.size(); ++k) {
-    const auto q = trajectory.getQ(k), u = trajectory.getU(k), z = trajectory.getZ(k);
-    for (std::size_t c = 0; c < columns.size(); ++c) {
-      const Column& col = columns[c];
-      row[c] = col.source == Column::Source::kQ   ? q[col.index]
-               : col.source == Column::Source::kU ? u[col.index]
-                                                  : z[col.index];
-    }
-    table.appendRow(trajectory.time[k], row);
+std::string actuatorNames(const model::Model& m) {
+  std::string names;
+  for (const model::Actuator* a : m.getActuators()) names += (names.empty() ? "" : ", ") + a->getName();
+  return names.empty() ? "none" : names;
+}
+
+/// A ControlSet (.xml; its warnings go to `err`) or a controls table (.sto, .mot).
+model::ControlSet readControls(const std::string& path, std::FILE* err) {
+  if (path.ends_with(".xml")) {
+    io::ControlSetReadResult read = io::readControlSetFile(path);
+    for (const io::OsimWarning& w : read.warnings)
+      std::fprintf(err, "sinew: warning: %s\n", w.toString().c_str());
+    return std::move(read.controls);
   }
-  return table;
+  if (path.ends_with(".sto") || path.ends_with(".mot"))
+    return model::ControlSet::fromStorage(Storage::read(path));
+  throw std::runtime_error(path + ": --controls expects an OpenSim ControlSet (.xml) or a controls "
+                                  "table (.sto, .mot)");
+}
+
+/// Adds a ControlSetController that plays `path` back on the actuators it names.
+/// Every control (a table's column) must name an actuator of the model.
+void addControls(model::Model& m, const std::string& path, std::FILE* err) {
+  model::ControlSet controls = readControls(path, err);
+  const bool table = !path.ends_with(".xml");
+  if (controls.getNumControls() == 0)
+    std::fprintf(err, "sinew: warning: %s holds no controls\n", path.c_str());
+  std::vector<std::string> names;
+  const std::vector<const model::Actuator*> actuators = m.getActuators();
+  for (int i = 0; i < controls.getNumControls(); ++i) {
+    const model::ControlLinear& control = controls.getControl(i);
+    const std::string name = lastSegment(control.getActuatorName());
+    const bool known = std::any_of(actuators.begin(), actuators.end(),
+                                   [&](const model::Actuator* a) { return a->getName() == name; });
+    if (!known)
+      throw std::runtime_error(path + ": " + (table ? "column '" : "control '") + control.getName() +
+                               "' names actuator '" + name + "', which model '" + m.getName() +
+                               "' does not have; its actuators: " + actuatorNames(m));
+    if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
+  }
+  auto controller = std::make_unique<model::ControlSetController>("sinew_controls");
+  controller->setActuatorNames(names);
+  controller->setControlSet(std::move(controls));
+  m.addController(std::move(controller));
+}
+
+/// --excitation: every muscle's own control.
+void setExcitations(const model::Model& m, double excitation, const std::string& path, State& s) {
+  const std::vector<const model::Muscle*> muscles = musclesOf(m);
+  if (muscles.empty())
+    throw std::runtime_error(path + ": --excitation sets muscle excitations, but model '" + m.getName() +
+                             "' has no muscles");
+  for (const model::Muscle* muscle : muscles) muscle->setControl(s, excitation);
+}
+
+/// The initial state: defaults (assembled), controls, muscles in equilibrium.
+State initialState(LoadedModel& loaded, const CommandLine& line, std::FILE* err) {
+  model::Model& m = loaded.model;
+  const SimulateOptions& o = line.simulate;
+  if (o.controlsPath) addControls(m, *o.controlsPath, err);
+  State s = initModel(loaded, line.modelPath);
+  if (o.excitation) setExcitations(m, *o.excitation, line.modelPath, s);
+  if (!musclesOf(m).empty()) {
+    try {
+      model::equilibrateMuscles(m, s);
+    } catch (const std::exception& e) {
+      throw std::runtime_error(line.modelPath + ": the initial state: " + e.what());
+    }
+  }
+  return s;
 }
 
 }  // namespace
@@ -103,7 +140,7 @@ void runSimulate(const CommandLine& line, std::FILE* out, std::FILE* err) {
   model::Model& m = loaded.model;
   for (const std::string& p : summarizePending(loaded.pending))
     std::fprintf(err, "sinew: warning: not simulated (awaits a later issue): %s\n", p.c_str());
-  const State initial = initModel(loaded, line.modelPath);  // defaults, assembled
+  const State initial = initialState(loaded, line, err);
   const System& system = m.getSystem();
 
   std::unique_ptr<Integrator> integrator = makeIntegrator(system, o);
@@ -115,7 +152,7 @@ void runSimulate(const CommandLine& line, std::FILE* out, std::FILE* err) {
   const State final = manager.integrate(initial, o.finalTime);
 
   if (o.statesPath)
-    statesTable(m, initial, manager.getTrajectory())
+    model::makeStatesTable(m, initial, manager.getTrajectory())
         .write(*o.statesPath, line.overwrite ? WriteMode::Overwrite : WriteMode::RefuseExisting);
 
   const IntegratorStatistics& stats = manager.getStatistics();

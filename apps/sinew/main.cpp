@@ -1,4 +1,4 @@
-// sinew: inspect, simulate and convert OpenSim .osim models (apps/sinew/CommandLine.h).
+// sinew: inspect, simulate, analyse muscles of and convert OpenSim .osim models (apps/sinew/CommandLine.h).
 // Exit codes: 0 success, 1 a failed command (bad file, bad model, failed
 // simulation), 2 a usage error. Every error is one line on stderr.
 #include <cstdio>
@@ -21,6 +21,7 @@ int run(const sinew::cli::CommandLine& line) {
     case Verb::kVersion: std::printf("%s\n", kVersion); return 0;
     case Verb::kInfo: sinew::cli::runInfo(line, stdout, stderr); return 0;
     case Verb::kSimulate: sinew::cli::runSimulate(line, stdout, stderr); return 0;
+    case Verb::kMuscles: sinew::cli::runMuscles(line, stdout, stderr); return 0;
     case Verb::kConvert: sinew::cli::runConvert(line, stdout, stderr); return 0;
   }
   return 0;

@@ -60,6 +60,9 @@ void articulatedKernelOne(const BodyPositionCache& pc, BodyArticulatedCache& ac,
 template <int N>
 void articulatedKernel(int nu, const BodyPositionCache& pc, BodyArticulatedCache& ac,
                        bool formPplus) {
+  if constexpr (N == Eigen::Dynamic) {  // a function-based mobilizer: often one mobility
+    if (nu == 1) return articulatedKernel<1>(1, pc, ac, formPplus);
+  }
   if constexpr (N == 0) {
     if (formPplus) ac.Pplus = ac.P;
   } else if constexpr (N == 1) {
@@ -101,6 +104,9 @@ SpatialVec gatherBiasForce(const Body& body, const std::vector<BodyPositionCache
 template <int N>
 void biasForceKernel(int nu, const BodyPositionCache& pc, const BodyArticulatedCache& ac,
                      const double* tau, const SpatialVec& z, SpatialVec& zPlus, double* nuOut) {
+  if constexpr (N == Eigen::Dynamic) {
+    if (nu == 1) return biasForceKernel<1>(1, pc, ac, tau, z, zPlus, nuOut);
+  }
   if constexpr (N == 0) {
     zPlus = z;
   } else if constexpr (N == 1) {
@@ -122,6 +128,9 @@ template <int N>
 void accelerationKernel(int nu, const BodyPositionCache& pc, const BodyArticulatedCache& ac,
                         const SpatialVec& A_parent, const SpatialVec& coriolis, double* udotB,
                         SpatialVec& A) {
+  if constexpr (N == Eigen::Dynamic) {
+    if (nu == 1) return accelerationKernel<1>(1, pc, ac, A_parent, coriolis, udotB, A);
+  }
   const Vec3 Aw = A_parent.head<3>();
   const Vec3 Av = A_parent.tail<3>() + Aw.cross(pc.p_PoBo_G);
   if constexpr (N == 1) {

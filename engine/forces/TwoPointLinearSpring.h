@@ -15,6 +15,12 @@ class TwoPointLinearSpring final : public ForceElement {
   double calcPotentialEnergy(const MultibodyTree& tree, const State& s) const override;
   /// Current length (Position stage).
   double calcLength(const MultibodyTree& tree, const State& s) const;
+  BodyIndex getBody1() const { return body1_; }
+  BodyIndex getBody2() const { return body2_; }
+  const Vec3& getStation1() const { return p_B1S1_; }  ///< p_B1S1, in body 1
+  const Vec3& getStation2() const { return p_B2S2_; }  ///< p_B2S2, in body 2
+  double getStiffness() const { return stiffness_; }
+  double getRestLength() const { return restLength_; }
 
  private:
   BodyIndex body1_, body2_;

@@ -28,6 +28,8 @@ class ForceElement {
   virtual void allocate(StateLayout&) {}
   virtual void realizeInstance(const MultibodyTree&, const State&) const {}
   virtual void realizeTime(const MultibodyTree&, const State&) const {}
+  /// Position and Velocity: the tree is realized to that stage (and the State
+  /// says so) when these run; cache what the later stages reuse.
   virtual void realizePosition(const MultibodyTree&, const State&) const {}
   virtual void realizeVelocity(const MultibodyTree&, const State&) const {}
   /// Dynamics: add this element's forces.

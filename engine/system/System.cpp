@@ -76,6 +76,21 @@ void System::realize(const State& s, Stage stage) const {
   }
 }
 
+// The force elements' Position and Velocity hooks see the tree realized to that
+// stage (they may ask it for body poses and velocities): the State is marked at
+// the stage while they run, and backed up again if one of them throws.
+template <class Hooks>
+void System::realizeElementsAt(const State& s, Stage stage, Hooks&& hooks) const {
+  const Stage previous = s.getStage();
+  s.advanceTo(stage);
+  try {
+    hooks();
+  } catch (...) {
+    s.backUpTo(previous);
+    throw;
+  }
+}
+
 void System::realizeStage(const State& s, Stage stage) const {
   switch (stage) {
     case Stage::Empty:
@@ -90,13 +105,17 @@ void System::realizeStage(const State& s, Stage stage) const {
       break;
     case Stage::Position:
       tree_.realizePosition(s);
-      for (const auto& f : forces_) f->realizePosition(tree_, s);
+      realizeElementsAt(s, Stage::Position, [&] {
+        for (const auto& f : forces_) f->realizePosition(tree_, s);
+      });
       break;
     case Stage::Velocity:
       tree_.realizeVelocity(s);
       tree_.calcQDot(s, s.getU(), s.updQDotCache());
-      for (const auto& f : forces_) f->realizeVelocity(tree_, s);
-      computeControls(s);
+      realizeElementsAt(s, Stage::Velocity, [&] {
+        for (const auto& f : forces_) f->realizeVelocity(tree_, s);
+        computeControls(s);
+      });
       break;
     case Stage::Dynamics: {
       AppliedForcesCache& applied = s.updCacheEntry(forcesIndex_);

@@ -125,6 +125,8 @@ class System {
   void addForceElement(std::unique_ptr<ForceElement> element);
   void addControllerElement(std::unique_ptr<ControllerElement> controller);
   void realizeStage(const State& s, Stage stage) const;
+  template <class Hooks>
+  void realizeElementsAt(const State& s, Stage stage, Hooks&& hooks) const;
   void computeControls(const State& s) const;
 
   MultibodyTree tree_;

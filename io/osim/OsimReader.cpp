@@ -1,8 +1,11 @@
 #include "io/osim/OsimReader.h"
 
 #include <algorithm>
+#include <set>
 #include <stdexcept>
 
+#include "io/Storage.h"
+#include "io/osim/ControlSetFile.h"
 #include "io/osim/LegacyUpgrader.h"
 #include "io/osim/OsimModelChecker.h"
 #include "io/osim/XmlTree.h"
@@ -30,8 +33,8 @@ using model::XmlForm;
 
 // Owner-level containers the model does not have yet: kept verbatim, members pending.
 bool isLaterContainer(std::string_view tag) {
-  return tag == "WrapObjectSet" || tag == "ControllerSet" || tag == "ContactGeometrySet" ||
-         tag == "ProbeSet" || tag == "components";  // a frame's <components>
+  return tag == "WrapObjectSet" || tag == "ContactGeometrySet" || tag == "ProbeSet" ||
+         tag == "components";  // a frame's <components>
 }
 // Owner-level elements that are visual only: kept verbatim, no warning.
 bool isVisualOnly(std::string_view tag) { return tag == "ModelVisualPreferences"; }
@@ -47,6 +50,9 @@ class ModelBuilder {
       : registry_(registry), file_(file), result_(result) {}
 
   void fill(const XmlElement& e, Component& c);
+  /// After the whole model is read: controllers whose actuators are pending become
+  /// pending too; the others get their controls files, read relative to the model file.
+  void finishControllers(model::Model& m);
 
  private:
   void readValue(const XmlElement& e, Property& p, const Component& owner);
@@ -54,6 +60,8 @@ class ModelBuilder {
   void readList(const std::vector<XmlElement>& items, Property& p, const Component& owner);
   void readSet(const XmlElement& setElement, Property& p, const Component& owner);
   void keepLaterContainer(const XmlElement& e, Component& owner);
+  void makePending(model::Model& m, const Component& controller, const XmlElement& e, const std::string& why);
+  void loadControlsFile(model::Controller& controller, const XmlElement& e);
   /// A new component for `e`, filled; null (and pending) when the registry lacks the type.
   std::unique_ptr<Component> create(const XmlElement& e, const Property& p, const Component& owner);
   Property* findBySetTypeOrName(Component& c, const XmlElement& e);
@@ -68,6 +76,7 @@ class ModelBuilder {
   const model::ComponentRegistry& registry_;
   const std::string& file_;
   ModelReadResult& result_;
+  std::vector<std::pair<Component*, const XmlElement*>> controllers_;  // as read
 };
 
 void ModelBuilder::fill(const XmlElement& e, Component& c) {
@@ -158,6 +167,7 @@ std::unique_ptr<Component> ModelBuilder::create(const XmlElement& e, const Prope
                         "' holds a " + p.getCategory(),
                     "move " + describe(e) + " to where a " + c->category() + " belongs");
   fill(e, *c);
+  if (c->isA("Controller")) controllers_.emplace_back(c.get(), &e);
   return c;
 }
 
@@ -205,6 +215,91 @@ void ModelBuilder::keepLaterContainer(const XmlElement& e, Component& owner) {
     for (const XmlElement& member : objects->children) addPending(member, true);
 }
 
+// Controllers ------------------------------------------------------------------------
+void ModelBuilder::finishControllers(model::Model& m) {
+  std::set<std::string> actuators, pending;
+  for (const model::Actuator* a : m.getActuators()) actuators.insert(a->getName());
+  const Property& components = m.getSet("components");
+  for (int i = 0; i < components.getListSize(); ++i)
+    if (components.getListItem(i).isA("Actuator")) actuators.insert(components.getListItem(i).getName());
+  for (const PendingComponent& p : result_.pending) pending.insert(p.name);
+  const bool pendingForces = std::any_of(
+      m.getSet("forceset").getExtraXml().begin(), m.getSet("forceset").getExtraXml().end(),
+      [](const std::string& kept) { return !kept.starts_with("<groups"); });
+  auto pendingReason = [&](const std::vector<std::string>& names) -> std::string {
+    for (const std::string& name : names) {
+      if (name == "ALL" && pendingForces) return "it controls ALL actuators and some forces are pending";
+      if (!actuators.count(name) && pending.count(name)) return "its actuator '" + name + "' is pending";
+    }
+    return {};
+  };
+  for (const auto& [component, e] : controllers_) {
+    auto& controller = static_cast<model::Controller&>(*component);
+    std::string why = pendingReason(controller.getActuatorNames());
+    if (why.empty()) loadControlsFile(controller, *e);
+    const auto* playback = dynamic_cast<const model::ControlSetController*>(&controller);
+    if (why.empty() && playback && playback->hasControlSet()) {  // its controls name actuators too
+      std::vector<std::string> controlled;
+      const model::ControlSet& controls = playback->getControlSet();
+      for (int i = 0; i < controls.getNumControls(); ++i)
+        controlled.push_back(controls.getControl(i).getActuatorName());
+      why = pendingReason(controlled);
+    }
+    if (!why.empty()) makePending(m, *component, *e, why);
+  }
+  controllers_.clear();
+}
+
+// A controller cannot be built without its actuators: it is kept as XML, as they are.
+void ModelBuilder::makePending(model::Model& m, const Component& controller, const XmlElement& e,
+                               const std::string& why) {
+  for (const char* set : {"controllerset", "components"}) {
+    Property& list = m.updSet(set);
+    for (int i = 0; i < list.getListSize(); ++i) {
+      if (&list.getListItem(i) != &controller) continue;
+      list.removeFromList(i);
+      list.updExtraXml().push_back(formatXmlElement(e));
+      result_.pending.push_back({e.tag, std::string(e.name()), file_, e.line, why});
+      return;
+    }
+  }
+}
+
+// controls_file: next to the model file (as OpenSim's tools resolve it), else as given.
+void ModelBuilder::loadControlsFile(model::Controller& controller, const XmlElement& e) {
+  const XmlElement* fileElement = e.child("controls_file");
+  if (!fileElement || fileElement->text.empty() || fileElement->text == "Unassigned") return;
+  namespace fs = std::filesystem;
+  const fs::path given(fileElement->text);
+  const fs::path beside = fs::path(file_).parent_path() / given;
+  const fs::path path = given.is_absolute() || !fs::exists(beside) ? given : beside;
+  if (!fs::exists(path)) {
+    warn(*fileElement, controller,
+         "controls_file '" + fileElement->text + "' is found neither next to the model nor in the "
+         "working directory; initSystem() fails unless the controls are given");
+    return;
+  }
+  try {
+    const bool table = path.extension() == ".sto" || path.extension() == ".mot";
+    if (auto* prescribed = dynamic_cast<model::PrescribedController*>(&controller)) {
+      prescribed->setControlsTable(Storage::read(path));
+    } else if (auto* playback = dynamic_cast<model::ControlSetController*>(&controller)) {
+      if (table) {
+        playback->setControlSet(model::ControlSet::fromStorage(Storage::read(path)));
+      } else {
+        ControlSetReadResult read = readControlSetFile(path);
+        for (OsimWarning& w : read.warnings) result_.warnings.push_back(std::move(w));
+        playback->setControlSet(std::move(read.controls));
+      }
+    }
+  } catch (const OsimError&) {
+    throw;  // already names the controls file and its line
+  } catch (const std::exception& error) {
+    throw OsimError(file_, fileElement->line, controller.describe(),
+                    std::string("cannot read controls_file: ") + error.what(), "fix or replace the controls file");
+  }
+}
+
 }  // namespace
 
 namespace {
@@ -220,7 +315,9 @@ ModelReadResult buildModel(XmlDocument& doc, const model::ComponentRegistry& reg
   upgradeOsimDocument(doc, result.warnings);
   checkOsimModel(*modelElement, doc.source, result.warnings);
   result.model = std::make_unique<model::Model>();
-  ModelBuilder(registry, doc.source, result).fill(*modelElement, *result.model);
+  ModelBuilder builder(registry, doc.source, result);
+  builder.fill(*modelElement, *result.model);
+  builder.finishControllers(*result.model);
   return result;
 }
 

@@ -16,8 +16,12 @@
 //     and kept as XML text for the round trip (in the owning list property's
 //     updExtraXml(), or the owner's updExtraXml()); so are the members of the
 //     containers the model does not have yet (a Body's WrapObjectSet and a
-//     frame's <components>; the model's ControllerSet, ContactGeometrySet,
-//     ProbeSet), whose whole XML is kept in the owner's updExtraXml();
+//     frame's <components>; the model's ContactGeometrySet, ProbeSet), whose
+//     whole XML is kept in the owner's updExtraXml();
+//   - a controller whose actuator is pending (or that controls ALL actuators
+//     while some forces are pending) is pending too, kept in the ControllerSet;
+//     the others get their controls_file read (a ControlSet .xml, a .sto),
+//     relative to the model file's folder (else as given);
 //   - any other unknown element gives a warning with file and line and is left
 //     out; a Set's <groups> is kept verbatim.
 // Errors (OsimError, message "<file>, line <n>, <component>: <what>; <what to

@@ -61,10 +61,13 @@ void appendListProperty(const Property& p, XmlElement& out) {
   set.setAttribute("name", p.getName());
   XmlElement& objects = set.addChild("objects", 0);
   appendListItems(p, objects);
+  std::vector<XmlElement> groups;  // after the members (adding to `set` would move `objects`)
   for (const std::string& text : p.getExtraXml()) {  // kept members, then <groups> if read
     XmlElement kept = parseXml(text, "kept XML").root;
-    (kept.tag == "groups" ? set : objects).children.push_back(std::move(kept));
+    if (kept.tag == "groups") groups.push_back(std::move(kept));
+    else objects.children.push_back(std::move(kept));
   }
+  for (XmlElement& g : groups) set.children.push_back(std::move(g));
   out.children.push_back(std::move(set));
 }
 

@@ -75,6 +75,10 @@ bool close(double a, double b) { return std::abs(a - b) <= 1e-12 * std::max(1.0,
 const std::map<std::string, std::string> kNotBuildableYet = {
     {"opensim-core/OpenSim/Simulation/SimbodyEngine/Test/double_pendulum_testReverse.osim",
      "reversed joints are not supported yet"},
+    // As the refdata MANIFEST says, OpenSim 4's Thelen2003Muscle refuses this file too
+    // (minimum_activation 0 and min_control 1e-5, below the class's 0.01 floor).
+    {"opensim-core/Applications/Analyze/tests/resources/arm26.osim",
+     "property 'minimum_activation' = 0: must be in [0.01, 1)"},
 };
 
 TEST_CASE("ModelLibrary: every model file loads with the masses, mass centers and coordinates the file gives") {

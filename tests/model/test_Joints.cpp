@@ -228,3 +228,49 @@ TEST_CASE("CustomJoint: translation-only axes equal a SliderJoint, an unused coo
   static_cast<CustomJoint&>(noFunction.updJoint("j")).updSpatialTransform().updAxis(4).setCoordinateNames({"x", "y"});
   CHECK_THROWS_WITH(noFunction.initSystem(), doctest::Contains("TransformAxis 'translation2' has 2 coordinates but no function"));
 }
+
+TEST_CASE("CustomJoint: one coordinate turning one oblique axis runs as a Pin in rotated frames, with the function-based motion") {
+  for (int kind = 0; kind < 2; ++kind) {  // 0: rotation (a Pin), 1: translation (a Slider)
+    CAPTURE(kind);
+    const Vec3 axis = Vec3(0.3, -0.5, 0.8);
+    Model m("oblique");
+    m.addBody(std::make_unique<Body>("arm", 2.0, Vec3(0.1, -0.3, 0.05), sinew::Inertia(0.05, 0.02, 0.04, 0.003, 0, 0)));
+    auto& joint = m.addJoint(std::make_unique<CustomJoint>("j", "/ground", "/bodyset/arm", std::vector<std::string>{"angle"}));
+    joint.connect("/ground", Vec3(0, 1, 0), Vec3(0.2, 0, 0.1), "/bodyset/arm", Vec3(0, 0.1, 0), Vec3(0, -0.3, 0));
+    TransformAxis& moving = joint.updSpatialTransform().updAxis(kind == 0 ? 1 : 4);
+    moving.setCoordinateNames({"angle"});
+    moving.setAxis(axis);
+    sinew::State s = m.initSystem();
+    const auto armIndex = m.getBodyIndex("arm");
+    const char* kindName = sinew::mobilizerKindName(m.getSystem().getTree().getBody(armIndex).mobilizer);
+    CHECK(std::string(kindName) == (kind == 0 ? "Pin" : "Slider"));
+
+    // The same joint as a function-based mobilizer, directly in the engine.
+    sinew::System direct;
+    auto axes = sinew::FunctionBasedMobilizer::unitAxes();
+    axes[kind == 0 ? 1 : 4] = {std::make_shared<sinew::LinearFunction>(1.0, 0.0), {0}, axis};
+    const Transform X_GF(sinew::Rotation::bodyFixedXYZ(Vec3(0.2, 0, 0.1)), Vec3(0, 1, 0));
+    const Transform X_BM(sinew::Rotation::bodyFixedXYZ(Vec3(0, -0.3, 0)), Vec3(0, 0.1, 0));
+    direct.updTree().addBody("arm", sinew::kGround, X_GF, sinew::FunctionBasedMobilizer(1, axes), X_BM,
+                             sinew::MassProperties(2.0, Vec3(0.1, -0.3, 0.05), sinew::Inertia(0.05, 0.02, 0.04, 0.003, 0, 0)));
+    direct.addForce<sinew::Gravity>(Vec3(0, -9.80665, 0));
+    direct.buildSystem();
+    sinew::State d = direct.makeState();
+    for (double q : {-1.1, 0.0, 0.4, 2.0}) {
+      m.getCoordinate("angle").setValue(s, q);
+      m.getCoordinate("angle").setSpeedValue(s, 0.7 - q);
+      sinew::Vector qd(1), ud(1);
+      qd << q;
+      ud << 0.7 - q;
+      d.setQ(qd);
+      d.setU(ud);
+      m.getSystem().realize(s, sinew::Stage::Acceleration);
+      direct.realize(d, sinew::Stage::Acceleration);
+      CHECK(s.getUDot()[0] == doctest::Approx(d.getUDot()[0]).epsilon(1e-12));
+      const auto& Xm = m.getSystem().getTree().getBodyTransform(s, armIndex);
+      const auto& Xd = direct.getTree().getBodyTransform(d, sinew::BodyIndex(1));
+      CHECK(Xm.p().isApprox(Xd.p(), 1e-13));
+      CHECK(Xm.R().matrix().isApprox(Xd.R().matrix(), 1e-13));
+    }
+  }
+}

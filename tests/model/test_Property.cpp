@@ -119,7 +119,7 @@ TEST_CASE("ComponentRegistry: every built-in type, plug-ins, unknown types") {
   CHECK(registry.create("Body")->isA("Frame"));
   // A blank joint from the registry has no coordinates: a reader fills them.
   CHECK(static_cast<Joint&>(*registry.create("PinJoint")).getNumCoordinates() == 0);
-  CHECK_THROWS_WITH(registry.create("Thelen2003Muscle"), doctest::Contains("unknown component type 'Thelen2003Muscle'; known types: "));
+  CHECK_THROWS_WITH(registry.create("Millard2012EquilibriumMuscle"), doctest::Contains("unknown component type 'Millard2012EquilibriumMuscle'; known types: "));
   CHECK(registry.tryCreate("Nope") == nullptr);
 
   struct MySpring final : ComponentBase<MySpring, Force> {

@@ -215,8 +215,8 @@ TEST_CASE("GeometryPath: bad input is reported with the path and point names") {
                        doctest::Contains("GeometryPath 'biceps': path point 'far': body 5 of 2 is not in"),
                        std::invalid_argument);
   CHECK_THROWS_WITH_AS(GeometryPath(tree, {PathPoint::conditional("c", BodyIndex(1), Vec3::Zero(),
-                                                                   PathCoordinate{3, 3}, 0, 1)}),
-                       doctest::Contains("path point 'c': coordinate q3 is not in the tree"),
+                                                                   PathCoordinate{BodyIndex(1), 3, 3, 3}, 0, 1)}),
+                       doctest::Contains("path point 'c': coordinate 3 of body 1 is not in the tree"),
                        std::invalid_argument);
   std::array<std::unique_ptr<Function>, 3> functions;
   functions[2] = std::make_unique<LinearFunction>();

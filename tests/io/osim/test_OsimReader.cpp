@@ -49,8 +49,8 @@ std::string pendulum(const std::string& massB = "1", const std::string& inertiaB
          "<ForceSet name=\"forceset\"><objects>\n"
          "<CoordinateActuator name=\"act\"><coordinate>" + actuatorCoordinate +
          "</coordinate></CoordinateActuator>\n"
-         "<Thelen2003Muscle name=\"m1\"><max_isometric_force>100</max_isometric_force>"
-         "</Thelen2003Muscle>\n"
+         "<Millard2012EquilibriumMuscle name=\"m1\"><max_isometric_force>100</max_isometric_force>"
+         "</Millard2012EquilibriumMuscle>\n"
          "</objects><groups/></ForceSet>\n"
          "</Model>\n</OpenSimDocument>\n";
 }
@@ -85,14 +85,14 @@ TEST_CASE("readOsim: a component of a later part is pending, listed, and kept fo
   const std::string text = pendulum();
   const ModelReadResult r = parseOsim(text, "p.osim", registry());
   REQUIRE(r.pending.size() == 1);
-  CHECK(r.pending[0].type == "Thelen2003Muscle");
+  CHECK(r.pending[0].type == "Millard2012EquilibriumMuscle");
   CHECK(r.pending[0].name == "m1");
-  CHECK(r.pending[0].line == lineOf(text, "<Thelen2003Muscle"));
+  CHECK(r.pending[0].line == lineOf(text, "<Millard2012EquilibriumMuscle"));
   CHECK(r.pending[0].file == "p.osim");
   const model::Property& forces = r.model->getSet("forceset");
   CHECK(forces.getListSize() == 1);  // the actuator; the muscle is left out
   const std::string written = formatOsim(*r.model);
-  CHECK(written.find("<Thelen2003Muscle name=\"m1\">") != std::string::npos);
+  CHECK(written.find("<Millard2012EquilibriumMuscle name=\"m1\">") != std::string::npos);
   CHECK(written.find("<max_isometric_force>100</max_isometric_force>") != std::string::npos);
 }
 

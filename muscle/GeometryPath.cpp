@@ -33,6 +33,8 @@ PathWorkspace GeometryPath::makeWorkspace(int numBodies, int nu) const {
   ws.p_GS.assign(points_.size(), Vec3::Zero());
   ws.r_GS.assign(points_.size(), Vec3::Zero());
   ws.v_GS.assign(points_.size(), Vec3::Zero());
+  ws.e_G.assign(points_.size(), Vec3::Zero());
+  ws.segmentLength.assign(points_.size(), 0.0);
   ws.bodyForces_G.assign(numBodies, SpatialVec::Zero());
   ws.mobilityForces = Vector::Zero(nu);
   ws.generalizedForces = Vector::Zero(nu);
@@ -44,14 +46,21 @@ void GeometryPath::findActivePoints(const MultibodyTree& tree, const State& s,
   requireSize("GeometryPath::findActivePoints", "workspace", ws.active.size(), points_.size(),
               "make the workspace with this path's makeWorkspace()");
   ws.numActive = 0;
+  const std::vector<BodyPositionCache>& poses = tree.getCache(s).position;
   for (int i = 0; i < getNumPoints(); ++i) {
     const PathPoint& point = points_[i];
     if (!point.isActive(s)) continue;
-    const Transform& X_GB = tree.getBodyTransform(s, point.getBody());
+    const Transform& X_GB = poses[point.getBody()].X_GB;
     ws.active[ws.numActive] = i;
     ws.r_GS[ws.numActive] = X_GB.rotate(point.calcLocationInBody(s));
     ws.p_GS[ws.numActive] = X_GB.p() + ws.r_GS[ws.numActive];
     ++ws.numActive;
+  }
+  for (int j = 1; j < ws.numActive; ++j) {
+    const Vec3 d = ws.p_GS[j] - ws.p_GS[j - 1];
+    const double length = d.norm();
+    ws.segmentLength[j] = length;
+    ws.e_G[j] = length > 0 ? Vec3(d / length) : Vec3::Zero();  // coincident: no direction
   }
 }
 
@@ -73,7 +82,7 @@ double GeometryPath::calcLength(const MultibodyTree& tree, const State& s,
 double GeometryPath::calcLengthOfActive(const PathWorkspace& ws) const {
   requireTwoActive(ws);
   double length = 0;
-  for (int j = 1; j < ws.numActive; ++j) length += (ws.p_GS[j] - ws.p_GS[j - 1]).norm();
+  for (int j = 1; j < ws.numActive; ++j) length += ws.segmentLength[j];
   return length;
 }
 
@@ -88,19 +97,16 @@ double GeometryPath::calcLengtheningSpeedOfActive(const MultibodyTree& tree, con
                                                   PathWorkspace& ws) const {
   requireTwoActive(ws);
   // v_GS = station velocity + R_GB dp_BS/dt (the point moving in its body).
+  const std::vector<BodyVelocityCache>& velocities = tree.getCache(s).velocity;
   for (int j = 0; j < ws.numActive; ++j) {
     const PathPoint& point = points_[ws.active[j]];
-    const SpatialVec& V_GB = tree.getBodyVelocity(s, point.getBody());
+    const SpatialVec& V_GB = velocities[point.getBody()].V_GB;
     ws.v_GS[j] = V_GB.tail<3>() + V_GB.head<3>().cross(ws.r_GS[j]);
     if (point.getKind() == PathPoint::Kind::Moving)
       ws.v_GS[j] += tree.expressVectorInGround(s, point.getBody(), point.calcVelocityInBody(s));
   }
   double speed = 0;
-  for (int j = 1; j < ws.numActive; ++j) {
-    const Vec3 d = ws.p_GS[j] - ws.p_GS[j - 1];
-    const double length = d.norm();
-    if (length > 0) speed += d.dot(ws.v_GS[j] - ws.v_GS[j - 1]) / length;
-  }
+  for (int j = 1; j < ws.numActive; ++j) speed += ws.e_G[j].dot(ws.v_GS[j] - ws.v_GS[j - 1]);
   return speed;
 }
 
@@ -116,10 +122,8 @@ void GeometryPath::addInTensionOfActive(const MultibodyTree& tree, const State& 
                                         ForceAccumulator& forces) const {
   requireTwoActive(ws);
   for (int j = 1; j < ws.numActive; ++j) {
-    const Vec3 d = ws.p_GS[j] - ws.p_GS[j - 1];
-    const double length = d.norm();
-    if (length == 0) continue;  // coincident points: no direction, no force
-    const Vec3 f_G = tension * d / length;  // on the first end, toward the second
+    if (ws.segmentLength[j] == 0) continue;  // coincident points: no direction, no force
+    const Vec3 f_G = tension * ws.e_G[j];     // on the first end, toward the second
     const PathPoint& first = points_[ws.active[j - 1]];
     const PathPoint& second = points_[ws.active[j]];
     SpatialVec& F_first = forces.bodyForces_G[first.getBody()];

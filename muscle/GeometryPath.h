@@ -20,6 +20,8 @@ struct PathWorkspace {
   std::vector<Vec3> p_GS;            ///< active point locations, in G
   std::vector<Vec3> r_GS;            ///< each from its body's origin: R_GB p_BS
   std::vector<Vec3> v_GS;            ///< active point velocities, in G
+  std::vector<Vec3> e_G;             ///< unit direction of segment j (points j-1 to j); 0 if degenerate
+  std::vector<double> segmentLength; ///< |p_GS[j] - p_GS[j-1]|
   std::vector<SpatialVec> bodyForces_G;
   Vector mobilityForces;
   Vector generalizedForces;
@@ -41,7 +43,8 @@ class GeometryPath {
   /// The same for a tree of numBodies bodies (ground included) and nu mobilities.
   PathWorkspace makeWorkspace(int numBodies, int nu) const;
 
-  /// Fills ws.active, ws.numActive and ws.p_GS. Needs the tree's positions (a
+  /// Fills ws.active, ws.numActive, ws.p_GS, ws.r_GS and the segments' lengths and
+  /// unit directions. Needs the tree's positions (a
   /// force element calls it while the System realizes Position; the *OfActive
   /// functions below likewise do not check the stage).
   void findActivePoints(const MultibodyTree& tree, const State& s, PathWorkspace& ws) const;

@@ -100,14 +100,7 @@ void PathPoint::resolveCoordinates(const MultibodyTree& tree) {
     if (functions_[k]) functionCoordinates_[k].resolve(tree);
 }
 
-bool PathPoint::isActive(const State& s) const {
-  if (kind_ != Kind::Conditional) return true;
-  const double q = s.getQ()[rangeCoordinate_.q];
-  return rangeMin_ <= q && q <= rangeMax_;
-}
-
-Vec3 PathPoint::calcLocationInBody(const State& s) const {
-  if (kind_ != Kind::Moving) return p_BS_;
+Vec3 PathPoint::calcMovingLocation(const State& s) const {
   Vec3 p = p_BS_;
   for (int k = 0; k < 3; ++k) {
     if (!functions_[k]) continue;

@@ -58,9 +58,15 @@ class PathPoint {
   void resolveCoordinates(const MultibodyTree& tree);
 
   /// Whether the point is part of the path at this q (Time stage or later).
-  bool isActive(const State& s) const;
+  bool isActive(const State& s) const {
+    if (kind_ != Kind::Conditional) return true;
+    const double q = s.getQ()[rangeCoordinate_.q];
+    return rangeMin_ <= q && q <= rangeMax_;
+  }
   /// Location in the body frame (Time stage or later).
-  Vec3 calcLocationInBody(const State& s) const;
+  Vec3 calcLocationInBody(const State& s) const {
+    return kind_ == Kind::Moving ? calcMovingLocation(s) : p_BS_;
+  }
   /// d p_BS / dt in the body frame (Velocity stage); zero unless moving.
   Vec3 calcVelocityInBody(const State& s) const;
   /// Adds to f the mobility forces of a force f_G applied at this point that
@@ -71,6 +77,7 @@ class PathPoint {
  private:
   PathPoint(std::string name, Kind kind, BodyIndex body, const Vec3& p_BS);
   double componentSlope(int k, const State& s) const;
+  Vec3 calcMovingLocation(const State& s) const;
 
   std::string name_;
   Kind kind_;

@@ -1,4 +1,4 @@
-# apps/: the `sinew` command (info, simulate, convert on .osim files).
+# apps/: the `sinew` command (info, simulate, convert, muscles on .osim files).
 # The command-line parsing is a small internal library so tests/apps can check it.
 add_library(sinew_cli STATIC sinew/CommandLine.cpp)
 target_include_directories(sinew_cli PUBLIC "${PROJECT_SOURCE_DIR}")

@@ -33,8 +33,8 @@
 //   model.addAnalysis(std::make_unique<ComReporter>());
 //
 // Built in (model/analyses/): Kinematics, BodyKinematics, PointKinematics,
-// Actuation, ForceReporter. MuscleAnalysis (model/analyses/MuscleAnalysis.h, to
-// come) records the muscles' lengths, velocities, forces and powers on this base.
+// Actuation, ForceReporter, MuscleAnalysis (the muscles' lengths, velocities,
+// forces, powers and moment arms).
 #include <filesystem>
 #include <span>
 #include <string>

@@ -171,3 +171,21 @@ TEST_CASE("Arm26_Optimize: the largest BICshort moment arm about the elbow is Op
   CHECK(optimum == doctest::Approx(0.049390).epsilon(0).scale(1).epsilon(2e-4));
   CHECK(std::abs(optimum - 0.049390) < 1e-5);
 }
+
+TEST_CASE("arm26 with wrap objects loads and runs, with one warning that wrapping is ignored") {
+  model::Model m = readModel(kData / "models/opensim-models/Models/Arm26/arm26.osim");
+  State s = excitedDefaultState(m, 0.5);
+  int wrapWarnings = 0;
+  for (const std::string& w : m.getWarnings())
+    if (w.find("wrapping") != std::string::npos) ++wrapWarnings;
+  CHECK(wrapWarnings == 1);
+  RungeKuttaMersonIntegrator integrator(m.getSystem());
+  integrator.setAccuracy(1e-5);
+  Manager manager(m.getSystem(), integrator);
+  const State final = manager.integrate(s, 0.2);
+  CHECK(final.getQ().allFinite());
+  CHECK(final.getZ().allFinite());
+  // With the wraps ignored the run differs from OpenSim's (which wraps): the
+  // comparison waits for the wrapping issue; the run itself must be sound.
+  CHECK(final.getTime() == 0.2);
+}

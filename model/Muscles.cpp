@@ -161,12 +161,20 @@ Thelen2003Muscle::Thelen2003Muscle(std::string name, double maxIsometricForce,
   setPennationAngleAtOptimalFiberLength(pennationAngle);
 }
 
-Thelen2003Model Thelen2003Muscle::createMuscleModel() const {
-  Thelen2003Parameters p;
+void Muscle::fillCommonParameters(Thelen2003Parameters& p) const {
   p.maxIsometricForce = getMaxIsometricForce();
   p.optimalFiberLength = getOptimalFiberLength();
   p.tendonSlackLength = getTendonSlackLength();
   p.pennationAngleAtOptimal = getPennationAngleAtOptimalFiberLength();
+}
+
+Thelen2003Model Muscle::makeMuscleModel(const Thelen2003Parameters& p, Thelen2003Variant v) const {
+  return Thelen2003Model(p, v, getName());  // its errors name the muscle and the property
+}
+
+Thelen2003Model Thelen2003Muscle::createMuscleModel() const {
+  Thelen2003Parameters p;
+  fillCommonParameters(p);
   p.maxContractionVelocity = getMaxContractionVelocity();
   p.fmaxTendonStrain = getDouble(e0T_);
   p.fmaxMuscleStrain = getDouble(e0M_);
@@ -182,11 +190,7 @@ Thelen2003Model Thelen2003Muscle::createMuscleModel() const {
   if (getMinControl() < p.minimumActivation)
     failProperty("min_control", "must be at least minimum_activation (" +
                                     std::to_string(p.minimumActivation) + ")");
-  try {
-    return Thelen2003Model(p, Thelen2003Variant::Current, getName());
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(describe() + ": " + e.what());
-  }
+  return makeMuscleModel(p, Thelen2003Variant::Current);
 }
 
 // Thelen2003Muscle_Deprecated ---------------------------------------------------------------
@@ -210,10 +214,7 @@ Thelen2003Muscle_Deprecated::Thelen2003Muscle_Deprecated() : ComponentBase(std::
 
 Thelen2003Model Thelen2003Muscle_Deprecated::createMuscleModel() const {
   Thelen2003Parameters p = Thelen2003Parameters::deprecatedDefaults();
-  p.maxIsometricForce = getMaxIsometricForce();
-  p.optimalFiberLength = getOptimalFiberLength();
-  p.tendonSlackLength = getTendonSlackLength();
-  p.pennationAngleAtOptimal = getPennationAngleAtOptimalFiberLength();
+  fillCommonParameters(p);
   p.activationTimeConstant = getDouble(tauA_);
   p.deactivationTimeConstant = getDouble(tauD_);
   p.maxContractionVelocity = getDouble(vmax_);
@@ -225,11 +226,7 @@ Thelen2003Model Thelen2003Muscle_Deprecated::createMuscleModel() const {
   p.damping = getDouble(damping_);
   p.af = getDouble(af_);
   p.flen = getDouble(flen_);
-  try {
-    return Thelen2003Model(p, Thelen2003Variant::Deprecated, getName());
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(describe() + ": " + e.what());
-  }
+  return makeMuscleModel(p, Thelen2003Variant::Deprecated);
 }
 
 // equilibrateMuscles -------------------------------------------------------------------------

@@ -99,6 +99,10 @@ class Muscle : public Actuator {
   void addMuscleProperties();
   /// The engine model of this muscle's curves (validated).
   virtual Thelen2003Model createMuscleModel() const = 0;
+  /// F0, optimal fiber and tendon slack lengths, pennation at optimal into p.
+  void fillCommonParameters(Thelen2003Parameters& p) const;
+  /// The model for p (its errors name the muscle, its type and the property).
+  Thelen2003Model makeMuscleModel(const Thelen2003Parameters& p, Thelen2003Variant v) const;
 
   int path_, maxIsometricForce_, optimalFiberLength_, tendonSlackLength_, pennation_,
       maxContractionVelocity_, ignoreTendonCompliance_, ignoreActivationDynamics_,

@@ -4,6 +4,8 @@
 // `convert` (upgrade, never replacing its input or an existing output unless asked).
 #include <doctest/doctest.h>
 
+#include "tests/models/LagrangeInterpolation.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -89,17 +91,7 @@ struct Table {
   }
   /// Column `c` at t: the cubic through the four rows nearest t (4-point Lagrange).
   double interpolate(int c, double t) const {
-    const int n = static_cast<int>(times.size());
-    const int after = static_cast<int>(std::lower_bound(times.begin(), times.end(), t) - times.begin());
-    const int first = std::clamp(after - 2, 0, n - 4);
-    double value = 0;
-    for (int i = first; i < first + 4; ++i) {
-      double weight = 1;
-      for (int j = first; j < first + 4; ++j)
-        if (j != i) weight *= (t - times[size_t(j)]) / (times[size_t(i)] - times[size_t(j)]);
-      value += weight * rows[size_t(i)][size_t(c)];
-    }
-    return value;
+    return sinew::testing::lagrangeCubicAt(times, [&](int i) { return rows[size_t(i)][size_t(c)]; }, t);
   }
 };
 

@@ -16,6 +16,7 @@
 #include "model/ComponentRegistry.h"
 #include "model/Model.h"
 #include "model/Muscles.h"
+#include "tests/models/LagrangeInterpolation.h"
 
 using namespace sinew;
 
@@ -45,22 +46,9 @@ State excitedDefaultState(model::Model& m, double excitation) {
   return s;
 }
 
-/// Column `label` of `table` at time t: the cubic through the four rows nearest t
-/// (no end conditions, so the fast first milliseconds of activation are not bent
-/// by a spline's boundary condition).
+/// Column `column` of `table` at time t (tests/models/LagrangeInterpolation.h).
 double interpolate(const Storage& table, int column, double t) {
-  const std::vector<double>& times = table.getTimes();
-  const int n = table.getNumRows();
-  const int after = static_cast<int>(std::lower_bound(times.begin(), times.end(), t) - times.begin());
-  const int first = std::clamp(after - 2, 0, n - 4);
-  double value = 0;
-  for (int i = first; i < first + 4; ++i) {
-    double weight = 1;
-    for (int j = first; j < first + 4; ++j)
-      if (j != i) weight *= (t - times[j]) / (times[i] - times[j]);
-    value += weight * table.getValue(i, column);
-  }
-  return value;
+  return testing::lagrangeCubicAt(table.getTimes(), [&](int i) { return table.getValue(i, column); }, t);
 }
 
 }  // namespace

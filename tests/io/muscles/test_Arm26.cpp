@@ -95,9 +95,10 @@ TEST_CASE("Arm26_Optimize: OpenSim 4.5.2's run at excitation 0.5 and accuracy 1e
     MESSAGE(column.label << ": largest difference " << largest << " at t = " << worstTime);
     CHECK(largest < column.tolerance);
   }
-  MESSAGE("first step ends: " << trajectory.time[1] << " " << trajectory.time[2] << " " << trajectory.time[3]);
-  MESSAGE("steps: Sinew " << manager.getStatistics().stepsTaken << ", OpenSim "
-                          << reference.getNumRows() - 1);
+  // Same integrator semantics as Simbody's RK-Merson: the step counts agree too.
+  const long steps = manager.getStatistics().stepsTaken, openSimSteps = reference.getNumRows() - 1;
+  MESSAGE("steps: Sinew " << steps << ", OpenSim " << openSimSteps);
+  CHECK(std::abs(steps - openSimSteps) <= std::max(2L, openSimSteps / 100));
 }
 
 TEST_CASE("Arm26_Optimize: moment arms are -dL/dq by finite differences, and the path power is -T dL/dt") {

@@ -5,10 +5,16 @@
 # automatically (cmake/SinewAreaLibrary.cmake).
 sinew_add_area_library(io DEPENDS Sinew::engine EXCLUDE osim)
 
-# tinyobjloader stays private to sinew_io (no Sinew header includes it); a
-# static library still exports it as a link dependency, hence the
-# find_dependency line in cmake/SinewConfig.cmake.in.
+# tinyobjloader and tinyxml2 stay private to sinew_io (no Sinew header includes
+# them); a static library still exports them as link dependencies, hence the
+# find_dependency lines in cmake/SinewConfig.cmake.in.
 find_package(tinyobjloader REQUIRED)
-target_link_libraries(sinew_io PRIVATE tinyobjloader::tinyobjloader_double)
+find_package(tinyxml2 REQUIRED)  # .vtp meshes are XML
+target_link_libraries(sinew_io PRIVATE tinyobjloader::tinyobjloader_double tinyxml2::tinyxml2)
 
 add_subdirectory(osim)
+
+# io/mesh's readers call io/osim/XmlValues.cpp (tryParseDouble, formatDouble) and
+# tinyxml2, both in Sinew::osim: a static-library cycle, which CMake repeats on the
+# link line (added for Sinew::contact, whose tests link Sinew::io without osim).
+target_link_libraries(sinew_io PRIVATE sinew_osim)

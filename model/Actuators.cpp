@@ -36,7 +36,8 @@ const Actuator::Binding& Actuator::requireBound(const char* caller, const State&
   if (!b.build)
     throw std::logic_error("Actuator '" + getName() + "'::" + caller +
                            ": not part of a built model; call Model::initSystem() first");
-  b.build->requireCurrent(("Actuator '" + getName() + "'::" + caller).c_str(), s);
+  if (!b.build->isCurrentFor(s))  // the message is built only when it is needed
+    b.build->requireCurrent(("Actuator '" + getName() + "'::" + caller).c_str(), s);
   return b;
 }
 

@@ -68,7 +68,8 @@ const Coordinate::Binding& Coordinate::requireBound(const char* caller) const {
 
 const Coordinate::Binding& Coordinate::requireBound(const char* caller, const State& s) const {
   const Binding& b = requireBound(caller);
-  b.build->requireCurrent(("Coordinate '" + getName() + "'::" + caller).c_str(), s);
+  if (!b.build->isCurrentFor(s))  // the message is built only when it is needed
+    b.build->requireCurrent(("Coordinate '" + getName() + "'::" + caller).c_str(), s);
   return b;
 }
 

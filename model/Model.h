@@ -47,6 +47,8 @@ struct ModelBuild {
   std::string staleReason;
   /// Throws std::logic_error when stale or when s was made by another System.
   void requireCurrent(const char* caller, const State& s) const;
+  /// The same test without throwing (what callers check before building a message).
+  bool isCurrentFor(const State& s) const { return !stale && system->isOwnState(s); }
 };
 
 class Model final : public ComponentBase<Model> {

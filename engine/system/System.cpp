@@ -62,7 +62,7 @@ State System::makeState() const {
 }
 
 void System::requireOwnState(const State& s, const char* caller) const {
-  if (!isBuilt() || s.systemId() != reinterpret_cast<std::uintptr_t>(layout_.get()))
+  if (!isOwnState(s))
     throw std::invalid_argument(std::string(caller) +
                                 ": the State was not made by this System; use System::makeState()");
 }

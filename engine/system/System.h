@@ -120,6 +120,10 @@ class System {
 
   /// Throws std::invalid_argument when `s` was not made by this System.
   void requireOwnState(const State& s, const char* caller) const;
+  /// Whether `s` was made by this System.
+  bool isOwnState(const State& s) const {
+    return isBuilt() && s.systemId() == reinterpret_cast<std::uintptr_t>(layout_.get());
+  }
 
  private:
   void addForceElement(std::unique_ptr<ForceElement> element);

@@ -13,7 +13,7 @@
 
 #include "io/mesh/MeshReadSupport.h"
 #include "io/mesh/MeshReader.h"
-#include "io/osim/XmlValues.h"
+#include "io/TextValues.h"
 
 namespace sinew::io {
 namespace {

@@ -7,35 +7,18 @@
 //   lists     whitespace-separated, leading/trailing spaces ignored;
 //   booleans  true/false (any case);
 //   integers  decimal.
-// The try* functions return nullopt/false on bad text; the read* functions
-// throw OsimError naming the file, the line and the element, with the text.
+// The parsing rules and the try*/format* functions are in io/TextValues.h; the
+// read* functions here throw OsimError naming the file, the line and the element,
+// with the text.
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "io/TextValues.h"
 #include "io/osim/XmlTree.h"
 
 namespace sinew::io {
-
-std::optional<double> tryParseDouble(std::string_view token);
-std::optional<bool> tryParseBool(std::string_view token);
-std::optional<long long> tryParseInteger(std::string_view token);
-/// Splits on whitespace; false (and `out` partly filled) on a bad number.
-bool tryParseDoubleList(std::string_view text, std::vector<double>& out);
-/// Calls f(token) for each whitespace-separated token.
-template <class F>
-void forEachToken(std::string_view text, F&& f) {
-  constexpr std::string_view kSpaces = " \t\r\n\f\v";
-  std::size_t b = text.find_first_not_of(kSpaces);
-  while (b != std::string_view::npos) {
-    std::size_t e = text.find_first_of(kSpaces, b);
-    if (e == std::string_view::npos) e = text.size();
-    f(text.substr(b, e - b));
-    b = text.find_first_not_of(kSpaces, e);
-  }
-}
-std::vector<std::string> splitTokens(std::string_view text);
 
 /// Where a value came from, for messages.
 /// Views: the strings they point to must outlive every call that uses them.
@@ -50,10 +33,5 @@ long long readInteger(const XmlElement& e, const ValueSource& source);
 /// A list of numbers; `expectedCount` < 0 accepts any count.
 std::vector<double> readDoubleList(const XmlElement& e, const ValueSource& source,
                                    int expectedCount = -1);
-
-/// Shortest text that reads back to exactly `v` ("Inf"/"-Inf" for infinities).
-std::string formatDouble(double v);
-/// Numbers separated by single spaces.
-std::string formatDoubleList(const double* values, std::size_t count);
 
 }  // namespace sinew::io

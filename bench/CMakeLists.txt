@@ -24,6 +24,10 @@ target_link_libraries(sinew_bench PRIVATE Sinew::engine Sinew::model Sinew::osim
 target_compile_definitions(sinew_bench PRIVATE
   SINEW_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 sinew_warnings(sinew_bench)
+# bench_contact.cpp: elastic foundation and Hunt-Crossley (Sinew::contact).
+if(TARGET sinew_contact)
+  target_link_libraries(sinew_bench PRIVATE Sinew::contact)
+endif()
 
 find_package(Simbody QUIET)
 file(GLOB_RECURSE simbody_bench_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/simbody/*.cpp")

@@ -13,8 +13,3 @@ find_package(tinyxml2 REQUIRED)  # .vtp meshes are XML
 target_link_libraries(sinew_io PRIVATE tinyobjloader::tinyobjloader_double tinyxml2::tinyxml2)
 
 add_subdirectory(osim)
-
-# io/mesh's readers call io/osim/XmlValues.cpp (tryParseDouble, formatDouble) and
-# tinyxml2, both in Sinew::osim: a static-library cycle, which CMake repeats on the
-# link line (added for Sinew::contact, whose tests link Sinew::io without osim).
-target_link_libraries(sinew_io PRIVATE sinew_osim)

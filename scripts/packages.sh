@@ -12,6 +12,8 @@ SINEW_BUILD_PACKAGES=(
   libbenchmark-dev
   libtinyxml2-dev
   libtinyobjloader-dev
+  libfcl-dev
+  libccd-dev
 )
 
 # Needed in addition by the tests: Simbody is the oracle.

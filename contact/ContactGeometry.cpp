@@ -1,0 +1,30 @@
+#include "contact/ContactGeometry.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "contact/ContactTriangleMesh.h"
+
+namespace sinew {
+
+ContactSphere::ContactSphere(BodyIndex body, const Transform& X_BS, double radius,
+                             std::string name)
+    : body_(body), X_BS_(X_BS), radius_(radius), name_(std::move(name)) {
+  if (!(radius > 0) || !std::isfinite(radius)) {
+    std::ostringstream out;
+    out << "ContactSphere '" << name_ << "': radius must be positive and finite; got " << radius;
+    throw std::invalid_argument(out.str());
+  }
+}
+
+ContactMesh::ContactMesh(BodyIndex body, const Transform& X_BM,
+                         std::shared_ptr<const ContactTriangleMesh> mesh, std::string name)
+    : body_(body), X_BM_(X_BM), mesh_(std::move(mesh)), name_(std::move(name)) {
+  if (!mesh_) {
+    throw std::invalid_argument("ContactMesh '" + name_ +
+                                "': no mesh given; pass a ContactTriangleMesh");
+  }
+}
+
+}  // namespace sinew

@@ -1,6 +1,6 @@
 # Debian 12 packages Sinew's scripts need, and a function that installs the
 # missing ones. Sourced by scripts/demo.sh and scripts/test.sh; add new
-# dependencies here (e.g. libfcl-dev libccd-dev for contact).
+# dependencies here.
 # shellcheck shell=bash
 
 # Needed to configure and build everything (the demo included).

@@ -27,4 +27,20 @@ ContactMesh::ContactMesh(BodyIndex body, const Transform& X_BM,
   }
 }
 
+BodyIndex ContactGeometryEntry::body() const {
+  return std::visit([](const auto& g) { return g.getBody(); }, shape);
+}
+
+const Transform& ContactGeometryEntry::X_BG() const {
+  return std::visit([](const auto& g) -> const Transform& { return g.getTransform(); }, shape);
+}
+
+void requireTransitionVelocity(const std::string& element, double transitionVelocity) {
+  if (transitionVelocity > 0 && std::isfinite(transitionVelocity)) return;
+  std::ostringstream out;
+  out << element << ": transition velocity must be positive and finite; got "
+      << transitionVelocity;
+  throw std::invalid_argument(out.str());
+}
+
 }  // namespace sinew

@@ -13,6 +13,7 @@
 //                     (ContactTriangleMesh.h checks it).
 #include <memory>
 #include <string>
+#include <variant>
 
 #include "engine/spatial/Spatial.h"
 #include "engine/spatial/Transform.h"
@@ -92,5 +93,18 @@ struct ContactPairReport {
   int activeSprings = 0;                 ///< springs (or point contacts) in contact
   double potentialEnergy = 0;
 };
+
+/// A geometry of a contact force element with its material (both elements keep
+/// their geometries this way).
+struct ContactGeometryEntry {
+  std::variant<ContactHalfSpace, ContactSphere, ContactMesh> shape;
+  ContactMaterial material;
+  BodyIndex body() const;
+  const Transform& X_BG() const;  ///< the geometry's frame on its body
+};
+
+/// Throws std::invalid_argument naming `element` unless the friction transition
+/// velocity is positive and finite.
+void requireTransitionVelocity(const std::string& element, double transitionVelocity);
 
 }  // namespace sinew

@@ -193,22 +193,9 @@ void meshSpringsAgainstMesh(bool meshOnBody1, const ContactTriangleMesh& mesh,
 
 }  // namespace
 
-BodyIndex ElasticFoundationForce::Geometry::body() const {
-  return std::visit([](const auto& g) { return g.getBody(); }, shape);
-}
-
-const Transform& ElasticFoundationForce::Geometry::X_BG() const {
-  return std::visit([](const auto& g) -> const Transform& { return g.getTransform(); }, shape);
-}
-
 ElasticFoundationForce::ElasticFoundationForce(std::string name, double transitionVelocity)
     : ForceElement(std::move(name)), transitionVelocity_(transitionVelocity) {
-  if (!(transitionVelocity > 0) || !std::isfinite(transitionVelocity)) {
-    std::ostringstream out;
-    out << getName() << ": transition velocity must be positive and finite; got "
-        << transitionVelocity;
-    throw std::invalid_argument(out.str());
-  }
+  requireTransitionVelocity(getName(), transitionVelocity);
 }
 
 void ElasticFoundationForce::requireNotBuilt(const char* caller) const {

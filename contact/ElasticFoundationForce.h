@@ -67,12 +67,7 @@ class ElasticFoundationForce final : public ForceElement {
   };
 
  private:
-  struct Geometry {
-    std::variant<ContactHalfSpace, ContactSphere, ContactMesh> shape;
-    ContactMaterial material;
-    BodyIndex body() const;
-    const Transform& X_BG() const;
-  };
+  using Geometry = ContactGeometryEntry;
   template <class Sink>
   void forEachSpring(const MultibodyTree& tree, const State& s, ElasticFoundationWorkspace& w,
                      Sink&& sink) const;

@@ -74,22 +74,9 @@ void checkMaterial(const std::string& element, const std::string& geometry,
 
 }  // namespace
 
-BodyIndex HuntCrossleyForce::Geometry::body() const {
-  return std::visit([](const auto& g) { return g.getBody(); }, shape);
-}
-
-const Transform& HuntCrossleyForce::Geometry::X_BG() const {
-  return std::visit([](const auto& g) -> const Transform& { return g.getTransform(); }, shape);
-}
-
 HuntCrossleyForce::HuntCrossleyForce(std::string name, double transitionVelocity)
     : ForceElement(std::move(name)), transitionVelocity_(transitionVelocity) {
-  if (!(transitionVelocity > 0) || !std::isfinite(transitionVelocity)) {
-    std::ostringstream out;
-    out << getName() << ": transition velocity must be positive and finite; got "
-        << transitionVelocity;
-    throw std::invalid_argument(out.str());
-  }
+  requireTransitionVelocity(getName(), transitionVelocity);
 }
 
 int HuntCrossleyForce::add(Geometry geometry, const std::string& name) {

@@ -57,12 +57,7 @@ class HuntCrossleyForce final : public ForceElement {
   };
 
  private:
-  struct Geometry {
-    std::variant<ContactHalfSpace, ContactSphere, ContactMesh> shape;
-    ContactMaterial material;
-    BodyIndex body() const;
-    const Transform& X_BG() const;
-  };
+  using Geometry = ContactGeometryEntry;
   int add(Geometry geometry, const std::string& name);
   PointContact findContact(int g1, int g2, const Transform& X_G1, const Transform& X_G2) const;
 

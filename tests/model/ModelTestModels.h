@@ -1,14 +1,37 @@
 #pragma once
 // Chapter-2 style models built in C++ through the modeling layer, shared by the
 // model tests.
-#include <cmath>
-#include <memory>
+#include <unistd.h>
 
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "engine/integrators/RungeKuttaMersonIntegrator.h"
 #include "model/Model.h"
 
 namespace sinew::model::testing {
 
 inline constexpr double kG = 9.80665;
+
+/// Integrates from s to time t (error-controlled, tight accuracy).
+inline sinew::State integrate(const Model& m, const sinew::State& s, double t,
+                              double accuracy = 1e-10) {
+  sinew::RungeKuttaMersonIntegrator integrator(m.getSystem());
+  integrator.setAccuracy(accuracy);
+  integrator.initialize(s);
+  return integrator.stepTo(t, t);
+}
+
+/// A fresh empty directory "sinew_<suite>_<name>_<pid>" under the system's temp directory.
+inline std::filesystem::path freshDirectory(const std::string& suite, const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("sinew_" + suite + "_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
 
 /// A pendulum: a body of `mass` whose mass center hangs `length` below a pin at
 /// the ground origin (the pin's child frame sits `length` above the mass center),

@@ -4,7 +4,6 @@
 
 #include <cmath>
 #include <filesystem>
-#include <unistd.h>
 
 #include "model/ComponentRegistry.h"
 #include "model/Manager.h"
@@ -65,15 +64,6 @@ State run(const Model& m, const State& s0, double tf, double interval = 0, doubl
 
 double value(const Storage& t, int row, const std::string& label) {
   return t.getValue(row, t.requireColumn(label));
-}
-
-/// A fresh empty directory under the system's temp directory.
-std::filesystem::path freshDirectory(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("sinew_analyses_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
 }
 
 }  // namespace
@@ -448,7 +438,7 @@ TEST_CASE("printResults: OpenSim's file names, refuses to overwrite, resamples, 
   Model m = cartPendulum();
   auto& kin = add(m, std::make_unique<Kinematics>());
   run(m, m.initSystem(), 0.5, 0, 1e-6);
-  const auto dir = freshDirectory("print");
+  const auto dir = sinew::model::testing::freshDirectory("analyses", "print");
   kin.printResults("cart", dir);
   for (const char* suffix : {"q", "u", "dudt"})
     CHECK(std::filesystem::exists(dir / (std::string("cart_Kinematics_") + suffix + ".sto")));
@@ -509,7 +499,7 @@ TEST_CASE("A user-written analysis (guide 3.2) runs with the model and prints li
     for (const char* axis : {"X", "Y", "Z"})
       CHECK(value(mine, r, std::string("com_") + axis) ==
             doctest::Approx(value(theirs, r, std::string("center_of_mass_") + axis)).epsilon(1e-12).scale(1.0));
-  const auto dir = freshDirectory("user");
+  const auto dir = sinew::model::testing::freshDirectory("analyses", "user");
   com.printResults("pendulum", dir);
   CHECK(std::filesystem::exists(dir / "pendulum_ComReporter_pos.sto"));
   std::filesystem::remove_all(dir);

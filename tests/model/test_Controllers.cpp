@@ -17,13 +17,6 @@ using namespace sinew::model::testing;
 
 namespace {
 
-sinew::State integrate(const Model& m, const sinew::State& s, double t, double accuracy = 1e-10) {
-  sinew::RungeKuttaMersonIntegrator integrator(m.getSystem());
-  integrator.setAccuracy(accuracy);
-  integrator.initialize(s);
-  return integrator.stepTo(t, t);
-}
-
 /// The double pendulum with a CoordinateActuator per pin: "a1" on q1, "a2" on q2.
 Model actuatedDoublePendulum(double optimalForce1 = 2.0, double optimalForce2 = 1.0) {
   Model m = doublePendulum();

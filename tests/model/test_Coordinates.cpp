@@ -12,13 +12,6 @@ using namespace sinew::model::testing;
 
 namespace {
 
-sinew::State integrate(const Model& m, const sinew::State& s, double t) {
-  sinew::RungeKuttaMersonIntegrator integrator(m.getSystem());
-  integrator.setAccuracy(1e-9);
-  integrator.initialize(s);
-  return integrator.stepTo(t, t);
-}
-
 }  // namespace
 
 TEST_CASE("Coordinates: get and set by name and by index map to the engine's q and u") {
@@ -52,7 +45,7 @@ TEST_CASE("Coordinates: a locked coordinate does not move under gravity, unlocki
   CHECK(q1.getLocked(s));
   CHECK(std::abs(q1.getAccelerationValue(s)) < 1e-10);
   CHECK_THROWS_WITH(q1.setValue(s, 0.1), doctest::Contains("the coordinate is locked; unlock it first"));
-  const sinew::State later = integrate(m, s, 1.0);
+  const sinew::State later = integrate(m, s, 1.0, 1e-9);
   CHECK(q1.getValue(later) == doctest::Approx(0.5).epsilon(1e-8));
   CHECK(std::abs(q2.getValue(later) - 0.3) > 0.05);  // the elbow swings
   q1.setLocked(s, false);
@@ -63,7 +56,7 @@ TEST_CASE("Coordinates: a locked coordinate does not move under gravity, unlocki
   lockedModel.updCoordinate("q1").setDefaultValue(0.2);
   sinew::State ls = lockedModel.initSystem();
   CHECK(lockedModel.getCoordinate("q1").getLocked(ls));
-  CHECK(lockedModel.getCoordinate("q1").getValue(integrate(lockedModel, ls, 0.5)) == doctest::Approx(0.2).epsilon(1e-8));
+  CHECK(lockedModel.getCoordinate("q1").getValue(integrate(lockedModel, ls, 0.5, 1e-9)) == doctest::Approx(0.2).epsilon(1e-8));
 }
 
 TEST_CASE("Coordinates: a clamped coordinate stops at its range") {
@@ -102,7 +95,7 @@ TEST_CASE("Coordinates: a prescribed coordinate follows its function") {
   CHECK(c.isPrescribed(s));
   CHECK(c.getValue(s) == doctest::Approx(0.1).epsilon(1e-9));  // assembled at t = 0
   CHECK(c.getSpeedValue(s) == doctest::Approx(0.6).epsilon(1e-9));  // projected: f'(0) = 0.3 * 2
-  const sinew::State later = integrate(m, s, 0.8);
+  const sinew::State later = integrate(m, s, 0.8, 1e-9);
   CHECK(c.getValue(later) == doctest::Approx(0.1 + 0.3 * std::sin(1.6)).epsilon(1e-7));
   CHECK(c.getSpeedValue(later) == doctest::Approx(0.6 * std::cos(1.6)).epsilon(1e-6));
   c.setIsPrescribed(s, false);

@@ -7,13 +7,13 @@
 #include <cmath>
 #include <filesystem>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 #include "model/ComponentRegistry.h"
 #include "model/Manager.h"
 #include "model/Muscles.h"
 #include "model/analyses/MuscleAnalysis.h"
+#include "tests/model/ModelTestModels.h"
 
 using namespace sinew::model;
 using sinew::State;
@@ -81,14 +81,6 @@ State stateAt(const sinew::Trajectory& tr, int k, State probe) {
   probe.setU(tr.getU(k));
   probe.setZ(tr.getZ(k));
   return probe;
-}
-
-std::filesystem::path freshDirectory(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("sinew_muscle_analysis_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
 }
 
 }  // namespace
@@ -294,7 +286,7 @@ TEST_CASE("MuscleAnalysis: printResults writes OpenSim's file names and reads ba
   Manager manager(m);
   manager.setReportInterval(0.01);
   manager.integrate(s0, 0.05);
-  const auto dir = freshDirectory("print");
+  const auto dir = sinew::model::testing::freshDirectory("muscle_analysis", "print");
   analysis.printResults("tug", dir);
   std::vector<std::string> suffixes = MuscleAnalysis::getQuantityNames();
   for (const char* extra : {"MomentArm_x", "MomentArm_phi", "Moment_x", "Moment_phi"}) suffixes.push_back(extra);

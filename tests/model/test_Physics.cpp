@@ -13,14 +13,6 @@ using namespace sinew::model::testing;
 
 namespace {
 
-/// Integrates from s to time t (error-controlled, tight accuracy).
-sinew::State integrate(const Model& m, const sinew::State& s, double t, double accuracy = 1e-10) {
-  sinew::RungeKuttaMersonIntegrator integrator(m.getSystem());
-  integrator.setAccuracy(accuracy);
-  integrator.initialize(s);
-  return integrator.stepTo(t, t);
-}
-
 }  // namespace
 
 TEST_CASE("Pendulum: small-angle period 2 pi sqrt(I_O / (m g L))") {

@@ -72,9 +72,10 @@ const Thelen2003MuscleElement& Muscle::element(const char* caller, const State& 
   return static_cast<const Thelen2003MuscleElement&>(*requireBound(caller, s).element);
 }
 
-const Thelen2003MuscleElement& Muscle::realized(const char* caller, const State& s) const {
+const Thelen2003MuscleElement& Muscle::realized(const char* caller, const State& s,
+                                                Stage stage) const {
   const Binding& b = requireBound(caller, s);
-  b.build->system->realize(s, Stage::Dynamics);
+  b.build->system->realize(s, stage);
   return static_cast<const Thelen2003MuscleElement&>(*b.element);
 }
 
@@ -91,10 +92,10 @@ void Muscle::setFiberLength(State& s, double fiberLength) const {
   element("setFiberLength", s).setFiberLength(s, fiberLength);
 }
 double Muscle::getLength(const State& s) const {
-  return realized("getLength", s).getEvaluation(s).pathLength;
+  return realized("getLength", s, Stage::Position).getPathLength(s);
 }
 double Muscle::getLengtheningSpeed(const State& s) const {
-  return realized("getLengtheningSpeed", s).getEvaluation(s).pathLengtheningSpeed;
+  return realized("getLengtheningSpeed", s, Stage::Velocity).getPathLengtheningSpeed(s);
 }
 const Thelen2003Result& Muscle::getEvaluation(const State& s) const {
   return realized("getEvaluation", s).getEvaluation(s).muscle;
@@ -114,7 +115,7 @@ double Muscle::getPassiveFiberForce(const State& s) const {
   return getEvaluation(s).passiveFiberForce;
 }
 double Muscle::getActivationRate(const State& s) const {
-  const Thelen2003MuscleElement& e = realized("getActivationRate", s);
+  const Thelen2003MuscleElement& e = realized("getActivationRate", s, Stage::Velocity);
   return e.getModel().calcActivationRate(e.getControl(s), e.getActivation(s));
 }
 
@@ -127,8 +128,7 @@ double Muscle::computeMomentArm(const State& s, const Coordinate& coordinate) co
 
 void Muscle::computeEquilibrium(State& s) const {
   const Binding& b = requireBound("computeEquilibrium", s);
-  b.build->system->realize(s, Stage::Velocity);
-  static_cast<const Thelen2003MuscleElement&>(*b.element).equilibrate(b.build->system->getTree(), s);
+  realized("computeEquilibrium", s, Stage::Velocity).equilibrate(b.build->system->getTree(), s);
 }
 
 // Thelen2003Muscle ------------------------------------------------------------------------

@@ -25,7 +25,9 @@
 //                       FmaxMuscleStrain (0.6), KshapeActive (0.5), KshapePassive (4),
 //                       damping (0.05), Af (0.3), Flen (1.8); min_control 0, max_control 1
 // The equations: muscle/Thelen2003Model.h. The runtime getters below realize the
-// State to Dynamics (a muscle's evaluation depends on its state variables).
+// State as far as they need: Position for the path length, Velocity for its
+// speed, Dynamics for the rest (a muscle's evaluation depends on its state
+// variables).
 #include "model/Actuators.h"
 #include "model/Paths.h"
 #include "muscle/Thelen2003MuscleElement.h"
@@ -110,7 +112,9 @@ class Muscle : public Actuator {
 
  private:
   const Thelen2003MuscleElement& element(const char* caller, const State& s) const;
-  const Thelen2003MuscleElement& realized(const char* caller, const State& s) const;
+  /// The element, s realized to `stage` (a muscle's evaluation needs Dynamics).
+  const Thelen2003MuscleElement& realized(const char* caller, const State& s,
+                                          Stage stage = Stage::Dynamics) const;
 };
 
 class Thelen2003Muscle final : public ComponentBase<Thelen2003Muscle, Muscle> {

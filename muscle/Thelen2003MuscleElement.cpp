@@ -73,6 +73,16 @@ const MuscleEvaluation& Thelen2003MuscleElement::getEvaluation(const State& s) c
   return s.getCacheEntry(evaluation_);
 }
 
+double Thelen2003MuscleElement::getPathLength(const State& s) const {
+  s.requireStage(Stage::Position, "Thelen2003MuscleElement::getPathLength");
+  return s.getCacheEntry(evaluation_).pathLength;
+}
+
+double Thelen2003MuscleElement::getPathLengtheningSpeed(const State& s) const {
+  s.requireStage(Stage::Velocity, "Thelen2003MuscleElement::getPathLengtheningSpeed");
+  return s.getCacheEntry(evaluation_).pathLengtheningSpeed;
+}
+
 const Vector& Thelen2003MuscleElement::calcMomentArms(const MultibodyTree& tree,
                                                       const State& s) const {
   s.requireStage(Stage::Position, "Thelen2003MuscleElement::calcMomentArms");
@@ -82,10 +92,8 @@ const Vector& Thelen2003MuscleElement::calcMomentArms(const MultibodyTree& tree,
 
 Thelen2003Model::Equilibrium Thelen2003MuscleElement::equilibrate(const MultibodyTree&,
                                                                   State& s) const {
-  s.requireStage(Stage::Velocity, "Thelen2003MuscleElement::equilibrate");
-  const MuscleEvaluation& e = s.getCacheEntry(evaluation_);
-  const Thelen2003Model::Equilibrium eq =
-      model_.calcEquilibrium(getActivation(s), e.pathLength, e.pathLengtheningSpeed);
+  const Thelen2003Model::Equilibrium eq = model_.calcEquilibrium(
+      getActivation(s), getPathLength(s), getPathLengtheningSpeed(s));
   setFiberLength(s, eq.fiberLength);
   return eq;
 }

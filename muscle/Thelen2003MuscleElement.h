@@ -57,6 +57,9 @@ class Thelen2003MuscleElement : public ControlledElement {
 
   /// The cached evaluation (Dynamics stage; path length and speed from Velocity).
   const MuscleEvaluation& getEvaluation(const State& s) const;
+  /// The path's length (Position stage) and lengthening speed (Velocity stage).
+  double getPathLength(const State& s) const;
+  double getPathLengtheningSpeed(const State& s) const;
   /// Moment arms r = -dL/dq about every mobility (Position stage; uses the cache's
   /// workspace, allocates nothing).
   const Vector& calcMomentArms(const MultibodyTree& tree, const State& s) const;

@@ -58,6 +58,7 @@ include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 include(SinewWarnings)      # sinew_warnings(target)
 include(SinewAreaLibrary)   # sinew_add_area_library(name [DEPENDS ...])
+include(SinewBlockMesh)     # sinew_use_block_mesh(target): the tug-of-war mesh compiled in
 
 # --- Libraries: one folder per area, added once it has a CMakeLists.txt -----
 set(SINEW_AREAS engine contact muscle io model)

@@ -24,6 +24,7 @@ target_link_libraries(sinew_bench PRIVATE Sinew::engine Sinew::model Sinew::osim
 target_compile_definitions(sinew_bench PRIVATE
   SINEW_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 sinew_warnings(sinew_bench)
+sinew_use_block_mesh(sinew_bench)  # bench_tug_of_war.cpp builds the examples' model
 # bench_contact.cpp: elastic foundation and Hunt-Crossley (Sinew::contact).
 if(TARGET sinew_contact)
   target_link_libraries(sinew_bench PRIVATE Sinew::contact)

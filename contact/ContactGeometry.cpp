@@ -43,4 +43,20 @@ void requireTransitionVelocity(const std::string& element, double transitionVelo
   throw std::invalid_argument(out.str());
 }
 
+void requireValidMaterial(const std::string& element, const std::string& geometry,
+                          const ContactMaterial& m) {
+  const std::pair<const char*, double> values[] = {{"stiffness", m.stiffness},
+                                                   {"dissipation", m.dissipation},
+                                                   {"static friction", m.staticFriction},
+                                                   {"dynamic friction", m.dynamicFriction},
+                                                   {"viscous friction", m.viscousFriction}};
+  for (const auto& [what, value] : values) {
+    if (value >= 0 && std::isfinite(value)) continue;
+    std::ostringstream out;
+    out << element << ", geometry '" << geometry << "': " << what
+        << " must be finite and >= 0; got " << value;
+    throw std::invalid_argument(out.str());
+  }
+}
+
 }  // namespace sinew

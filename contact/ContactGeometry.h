@@ -11,6 +11,7 @@
 //   ContactSphere     centred on its frame's origin.
 //   ContactMesh       vertices in its frame M; closed and outward-oriented
 //                     (ContactTriangleMesh.h checks it).
+#include <limits>
 #include <memory>
 #include <string>
 #include <variant>
@@ -92,7 +93,16 @@ struct ContactPairReport {
   SpatialVec F_G2 = SpatialVec::Zero();  ///< on body2, about Bo2, in G
   int activeSprings = 0;                 ///< springs (or point contacts) in contact
   double potentialEnergy = 0;
+  /// The sum of the normal force magnitudes, and the point where they act on
+  /// average (their force-weighted mean, in G; NaN when no spring acts).
+  double normalForce = 0;
+  Vec3 p_GP = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
 };
+
+/// Throws std::invalid_argument naming `element` and `geometry` unless every value
+/// of the material is finite and >= 0.
+void requireValidMaterial(const std::string& element, const std::string& geometry,
+                          const ContactMaterial& material);
 
 /// A geometry of a contact force element with its material (both elements keep
 /// their geometries this way).

@@ -1,6 +1,7 @@
 #include "contact/ElasticFoundationForce.h"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -64,6 +65,9 @@ struct ForceSink {
   Vec3 v21 = Vec3::Zero(), w21 = Vec3::Zero();
   // The pair's force on body 1 and its moment about G's origin, summed locally.
   Vec3 force1 = Vec3::Zero(), moment1 = Vec3::Zero();
+  // The normal forces' sum and their first moment (for the mean contact point).
+  double normalForce = 0;
+  Vec3 weightedPoint_G = Vec3::Zero();
   double energy = 0;
   int springs = 0;
 
@@ -76,6 +80,8 @@ struct ForceSink {
     v21 = (m2.v_GBo - m2.w_GB.cross(m2.p_GBo)) - (m1.v_GBo - m1.w_GB.cross(m1.p_GBo));
     force1.setZero();
     moment1.setZero();
+    normalForce = 0;
+    weightedPoint_G.setZero();
     energy = 0;
     springs = 0;
   }
@@ -86,6 +92,9 @@ struct ForceSink {
     report->F_G2 = spatialVec(body2.p_GBo.cross(force1) - moment1, -force1);
     report->potentialEnergy = energy;
     report->activeSprings = springs;
+    report->normalForce = normalForce;
+    report->p_GP = normalForce > 0 ? Vec3(weightedPoint_G / normalForce)
+                                   : Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
     report = nullptr;
   }
   // Spring at centroid C (of a face on body 1 when meshOnBody1) pressing toward Q.
@@ -106,6 +115,8 @@ struct ForceSink {
     const double vNormal = v.dot(direction);
     const double f = stiffnessTimesArea * x * (1 + m.dissipation * vNormal);
     if (!(f > 0)) return;
+    normalForce += f;
+    weightedPoint_G += f * p_GQ;
     Vec3 force = f * direction;
     const Vec3 vSlip = v - vNormal * direction;
     const double slipSpeed = vSlip.norm();
@@ -207,20 +218,7 @@ void ElasticFoundationForce::requireNotBuilt(const char* caller) const {
 
 int ElasticFoundationForce::addMesh(ContactMesh mesh, const ContactMaterial& material) {
   requireNotBuilt("addMesh");
-  const double values[] = {material.stiffness, material.dissipation, material.staticFriction,
-                           material.dynamicFriction, material.viscousFriction};
-  for (double v : values) {
-    if (!(v >= 0) || !std::isfinite(v)) {
-      std::ostringstream out;
-      out << getName() << ": mesh '" << mesh.getName()
-          << "': stiffness, dissipation and friction coefficients must be non-negative and "
-             "finite; got "
-          << material.stiffness << ", " << material.dissipation << ", "
-          << material.staticFriction << ", " << material.dynamicFriction << ", "
-          << material.viscousFriction;
-      throw std::invalid_argument(out.str());
-    }
-  }
+  requireValidMaterial(getName(), mesh.getName(), material);
   geometries_.push_back({std::move(mesh), material});
   return getNumGeometries() - 1;
 }

@@ -1,6 +1,7 @@
 #include "contact/HuntCrossleyForce.h"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -55,23 +56,6 @@ PointContact meshSphere(const ContactTriangleMesh& mesh, const Transform& X_GM,
   return c;
 }
 
-void checkMaterial(const std::string& element, const std::string& geometry,
-                   const ContactMaterial& m) {
-  const double values[] = {m.stiffness, m.dissipation, m.staticFriction, m.dynamicFriction,
-                           m.viscousFriction};
-  for (double v : values) {
-    if (!(v >= 0) || !std::isfinite(v)) {
-      std::ostringstream out;
-      out << element << ": geometry '" << geometry
-          << "': stiffness, dissipation and friction coefficients must be non-negative and "
-             "finite; got "
-          << m.stiffness << ", " << m.dissipation << ", " << m.staticFriction << ", "
-          << m.dynamicFriction << ", " << m.viscousFriction;
-      throw std::invalid_argument(out.str());
-    }
-  }
-}
-
 }  // namespace
 
 HuntCrossleyForce::HuntCrossleyForce(std::string name, double transitionVelocity)
@@ -84,7 +68,7 @@ int HuntCrossleyForce::add(Geometry geometry, const std::string& name) {
     throw std::logic_error(getName() + ": geometry '" + name +
                            "' added after the System was built; add it before buildSystem()");
   }
-  checkMaterial(getName(), name, geometry.material);
+  requireValidMaterial(getName(), name, geometry.material);
   geometries_.push_back(std::move(geometry));
   return getNumGeometries() - 1;
 }
@@ -149,6 +133,8 @@ void HuntCrossleyForce::calcForces(const MultibodyTree& tree, const State& s,
     r.F_G2.setZero();
     r.activeSprings = 0;
     r.potentialEnergy = 0;
+    r.normalForce = 0;
+    r.p_GP.setConstant(std::numeric_limits<double>::quiet_NaN());
     const Transform X_G1 = tree.getBodyTransform(s, r.body1) * geometries_[g1].X_BG();
     const Transform X_G2 = tree.getBodyTransform(s, r.body2) * geometries_[g2].X_BG();
     const PointContact c = findContact(g1, g2, X_G1, X_G2);
@@ -180,6 +166,8 @@ void HuntCrossleyForce::calcForces(const MultibodyTree& tree, const State& s,
     r.F_G1 = body1.forceAt(location, -force);
     r.F_G2 = body2.forceAt(location, force);
     r.activeSprings = 1;
+    r.normalForce = f;
+    r.p_GP = location;
     forces.bodyForces_G[r.body1.value] += r.F_G1;
     forces.bodyForces_G[r.body2.value] += r.F_G2;
   }

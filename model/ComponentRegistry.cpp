@@ -48,6 +48,13 @@ ComponentRegistry ComponentRegistry::standard() {
   r.add<CoordinateLimitForce>();
   r.add<PrescribedForce>();
   r.add<ExternalForce>();
+  r.add<ElasticFoundationForce>();
+  r.add<ElasticFoundationContactParameters>();
+  r.add<HuntCrossleyForce>();
+  r.add<HuntCrossleyContactParameters>();
+  r.add<ContactHalfSpace>();
+  r.add<ContactSphere>();
+  r.add<ContactMesh>();
   r.add<CoordinateActuator>();
   r.add<PointActuator>();
   r.add<TorqueActuator>();

@@ -39,6 +39,8 @@ Model::Model() : ComponentBase(std::string()) {
   constraintSet_ = addProperty(Property::makeObjectList("constraintset", "Constraint", {}, "ConstraintSet"));
   forceSet_ = addProperty(Property::makeObjectList("forceset", "Force", {}, "ForceSet"));
   markerSet_ = addProperty(Property::makeObjectList("markerset", "Marker", {}, "MarkerSet"));
+  contactGeometrySet_ = addProperty(Property::makeObjectList(
+      "contactgeometryset", "ContactGeometry", "Geometry used by contact forces", "ContactGeometrySet"));
   components_ = addProperty(Property::makeObjectList("components", "", "Components placed directly in the model"));
 }
 
@@ -96,6 +98,11 @@ Analysis& Model::updAnalysis(int i) {
 Marker& Model::addMarker(std::unique_ptr<Marker> marker) {
   if (!marker) fail("addMarker: null marker");
   return static_cast<Marker&>(updProperty(markerSet_).appendToList(std::move(marker)));
+}
+ContactGeometry& Model::addContactGeometryImpl(std::unique_ptr<ContactGeometry> geometry) {
+  if (!geometry) fail("addContactGeometry: null geometry");
+  markStructureChanged("added contact geometry '" + geometry->getName() + "'");
+  return static_cast<ContactGeometry&>(updProperty(contactGeometrySet_).appendToList(std::move(geometry)));
 }
 Component& Model::addComponent(std::unique_ptr<Component> component) {
   if (!component) fail("addComponent: null component");
@@ -216,6 +223,31 @@ const Marker& Model::getMarker(int i) const { return pick(*this, collect<Marker>
 const Marker& Model::getMarker(std::string_view name) const {
   return pickNamed(*this, collect<Marker>(markerSet_, "Marker"), name, "marker");
 }
+int Model::getNumContactGeometries() const {
+  return static_cast<int>(collect<ContactGeometry>(contactGeometrySet_, "ContactGeometry").size());
+}
+const ContactGeometry& Model::getContactGeometry(int i) const {
+  return pick(*this, collect<ContactGeometry>(contactGeometrySet_, "ContactGeometry"), i, "contact geometry");
+}
+const ContactGeometry& Model::getContactGeometry(std::string_view name) const {
+  return pickNamed(*this, collect<ContactGeometry>(contactGeometrySet_, "ContactGeometry"), name,
+                   "contact geometry");
+}
+ContactGeometry& Model::updContactGeometry(std::string_view name) {
+  return const_cast<ContactGeometry&>(std::as_const(*this).getContactGeometry(name));
+}
+const ContactGeometry* Model::findContactGeometry(std::string_view name) const {
+  for (const ContactGeometry* g : collect<ContactGeometry>(contactGeometrySet_, "ContactGeometry"))
+    if (g->getName() == name) return g;
+  return nullptr;
+}
+std::string Model::listContactGeometryNames() const {
+  const auto all = collect<ContactGeometry>(contactGeometrySet_, "ContactGeometry");
+  if (all.empty()) return " (it is empty)";
+  std::string list = " (it has: ";
+  for (size_t i = 0; i < all.size(); ++i) list += (i ? ", " : "") + all[i]->getName();
+  return list + ")";
+}
 int Model::getNumControllers() const {
   return static_cast<int>(collect<Controller>(controllerSet_, "Controller").size());
 }
@@ -294,6 +326,8 @@ void Model::validate() const {
   requireUnique(asComponents(collect<Force>(forceSet_, "Force")), "forces");
   requireUnique(asComponents(collect<Constraint>(constraintSet_, "Constraint")), "constraints");
   requireUnique(asComponents(collect<Controller>(controllerSet_, "Controller")), "controllers");
+  requireUnique(asComponents(collect<ContactGeometry>(contactGeometrySet_, "ContactGeometry")),
+                "contact geometries");
 }
 
 // Building ---------------------------------------------------------------------------------------------------

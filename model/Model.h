@@ -5,11 +5,11 @@
 //   credits, publications, length_units ("meters"), force_units ("N"),
 //   assembly_accuracy (1e-9),
 //   BodySet "bodyset", JointSet "jointset", ConstraintSet "constraintset",
-//   ForceSet "forceset", MarkerSet "markerset", ControllerSet "controllerset"
-//   (Set-form ObjectLists), components (ObjectList: Bodies, Joints, ... placed
-//   directly in the model).
-// ContactGeometrySet, ProbeSet, ModelVisualPreferences and other unknown
-// elements are kept verbatim in updExtraXml().
+//   ForceSet "forceset", MarkerSet "markerset", ContactGeometrySet
+//   "contactgeometryset", ControllerSet "controllerset" (Set-form ObjectLists),
+//   components (ObjectList: Bodies, Joints, ... placed directly in the model).
+// ProbeSet, ModelVisualPreferences and other unknown elements are kept verbatim
+// in updExtraXml().
 //
 // Building: initSystem() validates every component, resolves the sockets,
 // builds a sinew::System (bodies in tree order, parent before child; gravity;
@@ -29,6 +29,7 @@
 #include "engine/system/System.h"
 #include "model/Actuators.h"
 #include "model/Constraints.h"
+#include "model/Contact.h"
 #include "model/Controllers.h"
 #include "model/CustomJoint.h"
 #include "model/Forces.h"
@@ -88,6 +89,10 @@ class Model final : public ComponentBase<Model> {
     return static_cast<F&>(addForceImpl(std::move(force)));
   }
   Marker& addMarker(std::unique_ptr<Marker> marker);
+  template <class G>
+  G& addContactGeometry(std::unique_ptr<G> geometry) {
+    return static_cast<G&>(addContactGeometryImpl(std::move(geometry)));
+  }
   template <class C>
   C& addController(std::unique_ptr<C> controller) {
     return static_cast<C&>(addControllerImpl(std::move(controller)));
@@ -121,6 +126,14 @@ class Model final : public ComponentBase<Model> {
   int getNumMarkers() const;
   const Marker& getMarker(int i) const;
   const Marker& getMarker(std::string_view name) const;
+  int getNumContactGeometries() const;
+  const ContactGeometry& getContactGeometry(int i) const;
+  const ContactGeometry& getContactGeometry(std::string_view name) const;
+  ContactGeometry& updContactGeometry(std::string_view name);
+  /// Null when absent.
+  const ContactGeometry* findContactGeometry(std::string_view name) const;
+  /// " (it has: a, b, c)" or " (it is empty)": for error messages.
+  std::string listContactGeometryNames() const;
   int getNumControllers() const;
   const Controller& getController(int i) const;
   Controller& updController(int i);
@@ -174,6 +187,7 @@ class Model final : public ComponentBase<Model> {
   Constraint& addConstraintImpl(std::unique_ptr<Constraint> constraint);
   Force& addForceImpl(std::unique_ptr<Force> force);
   Controller& addControllerImpl(std::unique_ptr<Controller> controller);
+  ContactGeometry& addContactGeometryImpl(std::unique_ptr<ContactGeometry> geometry);
   void markStructureChanged(const std::string& reason);
   Analysis& addAnalysisImpl(std::unique_ptr<Analysis> analysis);
   friend class Manager;  // runs the analyses of a const Model (model/Manager.h)
@@ -181,7 +195,7 @@ class Model final : public ComponentBase<Model> {
   std::vector<const T*> collect(int setProperty, std::string_view category) const;
 
   int ground_, gravity_, credits_, publications_, lengthUnits_, forceUnits_, assemblyAccuracy_,
-      bodySet_, jointSet_, constraintSet_, forceSet_, markerSet_, components_;
+      bodySet_, jointSet_, constraintSet_, forceSet_, markerSet_, contactGeometrySet_, components_;
   int controllerSet_ = -1;
   NotCopied<std::shared_ptr<ModelBuild>> build_;
   std::vector<std::string> warnings_;

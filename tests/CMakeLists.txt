@@ -38,10 +38,14 @@ if(TARGET sinew_osim)
   target_link_libraries(sinew_io_tests PRIVATE Sinew::osim)
 endif()
 # tests/io/test_TugOfWarExamples.cpp runs the tug-of-war examples (examples/tug_of_war)
-# as processes; the definition is on that file only.
+# as processes; the definition is on that file only. It and the model tests build
+# the examples' models (TugOfWarModel.h).
+if(TARGET sinew_io_tests)
+  sinew_use_block_mesh(sinew_io_tests)
+endif()
 if(SINEW_BUILD_EXAMPLES AND TARGET sinew_io_tests)
   set(tug_of_war_programs tug_of_war_ex1 tug_of_war_ex2 tug_of_war_ex3 tug_of_war_ex4
-                          tug_of_war_ex5 tug_of_war_ex7)
+                          tug_of_war_ex5 tug_of_war_ex6 tug_of_war_ex7 tug_of_war)
   add_dependencies(sinew_io_tests ${tug_of_war_programs})
   set_source_files_properties(io/test_TugOfWarExamples.cpp PROPERTIES COMPILE_DEFINITIONS
     "SINEW_TUG_OF_WAR_BIN_DIR=\"$<TARGET_FILE_DIR:tug_of_war_ex1>\"")

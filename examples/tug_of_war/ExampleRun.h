@@ -4,7 +4,9 @@
 // the simulation (guide 2.11-2.13) and the exit status.
 //
 //   tug_of_war_exN [--out DIR] [--overwrite] [--help]
+//   tug_of_war     [--out DIR] [--overwrite] [--guide] [--help]
 //
+// --guide (the complete program only) builds the guide's variant (TugOfWarModel.h).
 // Every output is checked before any work: with one of them present (and no
 // --overwrite) the program writes nothing. Errors: one line on stderr, exit 1.
 // Success: one summary line on stdout, exit 0.
@@ -23,6 +25,7 @@
 #include "io/osim/OsimWriter.h"
 #include "model/Manager.h"
 #include "model/Model.h"
+#include "TugOfWarModel.h"
 
 namespace sinew::examples::tug_of_war {
 
@@ -95,6 +98,17 @@ inline void writeStates(const model::Model& m, const Storage& states, const Outp
   degrees.write(out.path(kStatesDegreesFile), out.mode());
 }
 
+/// The block's contact mesh beside the model file, under the name the model gives it
+/// (the model file then opens in OpenSim and in `sinew simulate`).
+inline void writeContactMesh(const std::string& name, const OutputFolder& out) {
+  const fs::path path = out.path(name);
+  std::FILE* file = std::fopen(path.string().c_str(), out.mode() == WriteMode::Overwrite ? "wb" : "wbx");
+  if (!file) throw std::runtime_error("cannot write " + path.string());
+  const std::string_view text = kBlockMeshObj;
+  const bool written = std::fwrite(text.data(), 1, text.size(), file) == text.size();
+  if (std::fclose(file) != 0 || !written) throw std::runtime_error("cannot write " + path.string());
+}
+
 /// "x, y, z" of the block's translations at s (for the summary line).
 inline std::string blockPosition(const model::Model& m, const State& s) {
   char text[96];
@@ -111,32 +125,48 @@ inline std::string describeRun(const Simulation& run) {
 }
 
 /// The program: parses the command line, checks the outputs, calls `body` (which
-/// returns the summary), prints it. Returns the exit status.
+/// returns the summary), prints it. Returns the exit status. With `acceptsGuide`,
+/// --guide selects Variant::Guide; `outputs` lists the files of a variant.
 inline int runExample(int argc, char** argv, const char* program, const char* purpose,
-                      const std::vector<std::string>& outputs,
-                      const std::function<std::string(const OutputFolder&)>& body) {
+                      const std::function<std::vector<std::string>(Variant)>& outputs,
+                      const std::function<std::string(const OutputFolder&, Variant)>& body,
+                      bool acceptsGuide) {
   try {
     fs::path dir = ".";
     bool overwrite = false;
+    Variant variant = Variant::OpenSim45;
+    const std::string options = acceptsGuide ? "--out DIR, --overwrite, --guide or --help"
+                                             : "--out DIR, --overwrite or --help";
     for (int i = 1; i < argc; ++i) {
       const std::string_view arg = argv[i];
       if (arg == "--help" || arg == "-h") {
-        std::printf("usage: %s [--out DIR] [--overwrite]\n%s\n", program, purpose);
+        std::printf("usage: %s [--out DIR] [--overwrite]%s\n%s\n", program, acceptsGuide ? " [--guide]" : "",
+                    purpose);
         return 0;
       }
       if (arg == "--overwrite") overwrite = true;
+      else if (arg == "--guide" && acceptsGuide) variant = Variant::Guide;
       else if (arg == "--out" && i + 1 < argc) dir = argv[++i];
       else if (arg == "--out") throw std::invalid_argument("--out needs a folder; usage: --out DIR");
-      else throw std::invalid_argument("unknown argument '" + std::string(arg) + "'; expected --out DIR, --overwrite or --help");
+      else throw std::invalid_argument("unknown argument '" + std::string(arg) + "'; expected " + options);
     }
-    const OutputFolder out(dir, overwrite, outputs);
-    const std::string summary = body(out);
+    const OutputFolder out(dir, overwrite, outputs(variant));
+    const std::string summary = body(out, variant);
     std::printf("%s: %s\n", program, summary.c_str());
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s: %s\n", program, e.what());
     return 1;
   }
+}
+
+/// The same for an exercise program (no --guide).
+inline int runExample(int argc, char** argv, const char* program, const char* purpose,
+                      const std::vector<std::string>& outputs,
+                      const std::function<std::string(const OutputFolder&)>& body) {
+  return runExample(
+      argc, argv, program, purpose, [&](Variant) { return outputs; },
+      [&](const OutputFolder& out, Variant) { return body(out); }, false);
 }
 
 }  // namespace sinew::examples::tug_of_war

@@ -10,6 +10,7 @@
 #include "io/osim/OsimModelChecker.h"
 #include "io/osim/XmlTree.h"
 #include "io/osim/XmlValues.h"
+#include "model/Contact.h"
 
 namespace sinew::io {
 
@@ -33,7 +34,7 @@ using model::XmlForm;
 
 // Owner-level containers the model does not have yet: kept verbatim, members pending.
 bool isLaterContainer(std::string_view tag) {
-  return tag == "WrapObjectSet" || tag == "ContactGeometrySet" || tag == "ProbeSet" ||
+  return tag == "WrapObjectSet" || tag == "ProbeSet" ||
          tag == "components";  // a frame's <components>
 }
 // Owner-level elements that are visual only: kept verbatim, no warning.
@@ -62,6 +63,7 @@ class ModelBuilder {
   void keepLaterContainer(const XmlElement& e, Component& owner);
   void makePending(model::Model& m, const Component& controller, const XmlElement& e, const std::string& why);
   void loadControlsFile(model::Controller& controller, const XmlElement& e);
+  void prepareMesh(model::ContactMesh& mesh, const XmlElement& e);
   /// A new component for `e`, filled; null (and pending) when the registry lacks the type.
   std::unique_ptr<Component> create(const XmlElement& e, const Property& p, const Component& owner);
   Property* findBySetTypeOrName(Component& c, const XmlElement& e);
@@ -168,6 +170,7 @@ std::unique_ptr<Component> ModelBuilder::create(const XmlElement& e, const Prope
                     "move " + describe(e) + " to where a " + c->category() + " belongs");
   fill(e, *c);
   if (c->isA("Controller")) controllers_.emplace_back(c.get(), &e);
+  if (auto* mesh = dynamic_cast<model::ContactMesh*>(c.get())) prepareMesh(*mesh, e);
   return c;
 }
 
@@ -297,6 +300,27 @@ void ModelBuilder::loadControlsFile(model::Controller& controller, const XmlElem
   } catch (const std::exception& error) {
     throw OsimError(file_, fileElement->line, controller.describe(),
                     std::string("cannot read controls_file: ") + error.what(), "fix or replace the controls file");
+  }
+}
+
+// A contact mesh's file: looked up beside the model file first, read and checked
+// now so that a bad mesh is reported with the model file's line; a missing file
+// is a warning (initSystem() fails unless the mesh is given).
+void ModelBuilder::prepareMesh(model::ContactMesh& mesh, const XmlElement& e) {
+  mesh.setSearchDirectory(std::filesystem::path(file_).parent_path());
+  const XmlElement* fileElement = e.child("filename");
+  const int line = fileElement ? fileElement->line : e.line;
+  if (mesh.getFilename().empty() || !std::filesystem::exists(mesh.resolveFilename())) {
+    warn(fileElement ? *fileElement : e, mesh,
+         "mesh file '" + mesh.getFilename() + "' is found neither next to the model nor in the "
+         "working directory; initSystem() fails unless the mesh is given (ContactMesh::setMesh)");
+    return;
+  }
+  try {
+    mesh.loadMesh();
+  } catch (const std::exception& error) {
+    throw OsimError(file_, line, mesh.describe(), error.what(),
+                    "give a closed, consistently oriented triangle mesh (.obj, .stl or .vtp)");
   }
 }
 

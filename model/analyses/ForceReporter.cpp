@@ -9,6 +9,9 @@ namespace sinew::model {
 ForceReporter::ForceReporter() : ComponentBase("ForceReporter") {
   constraintForces_ = addProperty(Property::makeBool(
       "include_constraint_forces", false, "Whether to include forces due to constraints"));
+  contactPoints_ = addProperty(Property::makeBool(
+      "include_contact_points", false,
+      "Whether to add each contact force's contact point per geometry, after the forces (Sinew)"));
 }
 
 void ForceReporter::setUp(const State&) {
@@ -30,6 +33,16 @@ void ForceReporter::setUp(const State&) {
     widths_.push_back(static_cast<int>(own.size()));
     labels.insert(labels.end(), own.begin(), own.end());
   }
+  contactForces_.clear();
+  if (getIncludeContactPoints()) {
+    for (const Force* f : recorded_) {
+      const auto* contact = dynamic_cast<const ContactForce*>(f);
+      if (!contact) continue;
+      contactForces_.push_back(contact);
+      std::vector<std::string> points = contact->getContactPointLabels();
+      labels.insert(labels.end(), points.begin(), points.end());
+    }
+  }
   row_.reserve(labels.size());
   addStorage("ModelForces", std::move(labels), "forces");
 }
@@ -45,6 +58,7 @@ void ForceReporter::record(const State& s) {
                              std::to_string(row_.size() - before) + " values for " +
                              std::to_string(widths_[i]) + " record labels");
   }
+  for (const ContactForce* contact : contactForces_) contact->getContactPointValues(s, row_);
   appendRow(0, s.getTime(), row_);
 }
 

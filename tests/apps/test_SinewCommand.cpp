@@ -426,4 +426,43 @@ TEST_CASE("sinew command: convert upgrades a 1.9 model and never replaces its in
   fs::remove(output);
 }
 
+
+TEST_CASE("sinew command: simulate reproduces OpenSim 4.5.2's complete tug-of-war (contact, constraint, muscles)") {
+  // The model as OpenSim 4.5.2 printed it, with blockMesh.obj beside it; accuracy 1e-6, 3 s.
+  const fs::path states = fs::temp_directory_path() / ("sinew_command_tug_" + std::to_string(::getpid()) + ".sto");
+  fs::remove(states);
+  const Run run = sinew("simulate " + quoted(kModels / "opensim-4.5.2-runs/tugOfWar_acc1e-6_model.osim") +
+                        " --final-time 3 --accuracy 1e-6 --states " + quoted(states));
+  INFO(run.err);
+  REQUIRE(run.exitCode == 0);
+  const Table ours = readSto(states);
+  fs::remove(states);
+  const Table reference =
+      readSto(fs::path(SINEW_TEST_DATA_DIR) / "references/opensim-4.5.2-runs/tugOfWar_acc1e-6_states.sto");
+  REQUIRE(ours.labels.size() == reference.labels.size());
+  REQUIRE(std::abs(ours.times.back() - 3.0) < 1e-12);
+  // RMS over OpenSim's rows of Sinew's run interpolated there, per state column.
+  double largestRms = 0;
+  std::string worstLabel;
+  for (size_t c = 0; c < ours.labels.size(); ++c) {
+    const std::string& label = ours.labels[c];
+    CAPTURE(label);
+    const int expected = reference.column(label);
+    REQUIRE(expected >= 0);
+    double sum = 0;
+    for (size_t k = 0; k < reference.times.size(); ++k) {
+      const double d = ours.interpolate(static_cast<int>(c), reference.times[k]) - reference.rows[k][size_t(expected)];
+      sum += d * d;
+    }
+    const double rms = std::sqrt(sum / static_cast<double>(reference.times.size()));
+    CHECK(rms < 1e-2);
+    if (rms > largestRms) largestRms = rms, worstLabel = label;
+  }
+  MESSAGE("largest RMS difference " << largestRms << " (" << worstLabel << "); rows: Sinew " << ours.times.size()
+                                    << ", OpenSim " << reference.times.size());
+  // The same integrator and the same contact forces: the step counts agree.
+  const long steps = static_cast<long>(ours.times.size()) - 1, openSimSteps = static_cast<long>(reference.times.size()) - 1;
+  CHECK(std::abs(steps - openSimSteps) <= openSimSteps / 50);
+}
+
 }  // namespace

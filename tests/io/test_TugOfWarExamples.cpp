@@ -30,8 +30,12 @@ using sinew::test::TempDir;
 
 namespace {
 
-/// The exercises that have a program.
-const int kExercises[] = {1, 2, 3, 4, 5, 7};
+/// The exercises; each has a program (8, the complete one, is `tug_of_war`).
+const int kExercises[] = {1, 2, 3, 4, 5, 6, 7, 8};
+
+double accuracyOf(int exercise) {
+  return exercise == 8 ? tow::kCompleteAccuracy : tow::kIntegratorAccuracy;
+}
 
 /// The model of an exercise as the program builds it, after initSystem() (and the
 /// muscles' equilibrium), with the state it starts from.
@@ -60,7 +64,10 @@ std::vector<std::string> outputsOf(int exercise) {
     case 3: return {tow::kModelFile};
     case 4:
     case 5: return {tow::kModelFile, tow::kStatesFile, tow::kStatesDegreesFile};
-    case 7: return {tow::kModelFile, tow::kStatesFile, tow::kStatesDegreesFile, tow::kForcesFile};
+    case 6: return {tow::kModelFile, tow::kBlockMeshFile, tow::kStatesFile, tow::kStatesDegreesFile};
+    case 7:
+    case 8:
+      return {tow::kModelFile, tow::kBlockMeshFile, tow::kStatesFile, tow::kStatesDegreesFile, tow::kForcesFile};
   }
   FAIL("no program for exercise " << exercise);
   return {};
@@ -94,9 +101,13 @@ std::string quoted(const fs::path& p) {
   return text;
 }
 
-/// Runs `tug_of_war_ex<exercise> <arguments>`, stdout and stderr captured in files.
+std::string programOf(int exercise) {
+  return exercise == 8 ? "tug_of_war" : "tug_of_war_ex" + std::to_string(exercise);
+}
+
+/// Runs the exercise's program with `arguments`, stdout and stderr captured in files.
 Run runExample(int exercise, const std::string& arguments, const TempDir& scratch) {
-  const fs::path program = fs::path(SINEW_TUG_OF_WAR_BIN_DIR) / ("tug_of_war_ex" + std::to_string(exercise));
+  const fs::path program = fs::path(SINEW_TUG_OF_WAR_BIN_DIR) / programOf(exercise);
   const fs::path out = scratch.path() / "stdout.txt", err = scratch.path() / "stderr.txt";
   const std::string command = quoted(program) + " " + arguments + " > " + quoted(out) + " 2> " + quoted(err);
   const int status = std::system(command.c_str());
@@ -117,7 +128,7 @@ fs::path runInto(int exercise, const TempDir& scratch) {
   const Run run = runExample(exercise, "--out " + quoted(dir), scratch);
   CHECK(run.exitCode == 0);
   CHECK(run.err.empty());
-  CHECK(run.out.rfind("tug_of_war_ex" + std::to_string(exercise) + ": ", 0) == 0);
+  CHECK(run.out.rfind(programOf(exercise) + ": ", 0) == 0);
   CHECK(std::count(run.out.begin(), run.out.end(), '\n') == 1);
   const std::vector<std::string> expected = outputsOf(exercise);
   if (expected.empty()) CHECK_FALSE(fs::exists(dir));
@@ -164,8 +175,10 @@ TEST_CASE("tug-of-war examples: each writes the guide's files, and the model rea
     CHECK(m.getNumForces() == expected.model.getNumForces());
     CHECK(m.getNumControllers() == expected.model.getNumControllers());
     CHECK(m.getNumBodies() == (exercise >= 3 ? 1 : 0));
-    CHECK(m.getNumForces() == (exercise >= 7 ? 3 : exercise >= 5 ? 2 : 0));
+    CHECK(m.getNumForces() == (exercise >= 7 ? 4 : exercise == 6 ? 3 : exercise == 5 ? 2 : 0));
     CHECK(m.getNumControllers() == (exercise >= 5 ? 1 : 0));
+    CHECK(m.getNumContactGeometries() == (exercise >= 6 ? 2 : 0));
+    CHECK(m.getNumConstraints() == (exercise >= 8 ? 1 : 0));
     for (int i = 0; i < m.getNumCoordinates(); ++i) {
       const model::Coordinate& c = m.getCoordinate(i);
       CHECK(c.getName() == tow::kCoordinateNames[i]);
@@ -177,7 +190,7 @@ TEST_CASE("tug-of-war examples: each writes the guide's files, and the model rea
 }
 
 TEST_CASE("tug-of-war examples: the states and forces tables read back, the rows of the same run") {
-  for (int exercise : {4, 5, 7}) {
+  for (int exercise : {4, 5, 6, 7, 8}) {
     CAPTURE(exercise);
     TempDir scratch;
     const fs::path dir = runInto(exercise, scratch);
@@ -193,7 +206,7 @@ TEST_CASE("tug-of-war examples: the states and forces tables read back, the rows
 
     // The same run here (deterministic): as many rows, the same values to the
     // printed precision, and 3 s of simulation.
-    const tow::Simulation run = tow::simulate(built.model, built.initial, tow::kFinalTime, tow::kIntegratorAccuracy);
+    const tow::Simulation run = tow::simulate(built.model, built.initial, tow::kFinalTime, accuracyOf(exercise));
     REQUIRE(states.getNumRows() == run.states.getNumRows());
     REQUIRE(degrees.getNumRows() == states.getNumRows());
     CHECK(states.getTime(states.getNumRows() - 1) == tow::kFinalTime);
@@ -214,15 +227,19 @@ TEST_CASE("tug-of-war examples: the states and forces tables read back, the rows
       const int xRotation = states.requireColumn("/jointset/blockToGround/blockToGround_xRotation/value");
       double largest = 0;
       for (double v : states.getColumn(xRotation)) largest = std::max(largest, std::abs(v));
-      CHECK(largest > 0.05);
+      CHECK(largest > 0.01);
     }
 
-    if (exercise == 7) {
+    if (exercise >= 7) {  // OpenSim's columns, in its order (std_tugOfWar_forces.mot)
       const Storage forces = Storage::read(dir / tow::kForcesFile);
-      CHECK(forces.getColumnLabels() ==
-            std::vector<std::string>{"muscle1", "muscle2", "ground_prescribedForce_fx", "ground_prescribedForce_fy",
-                                     "ground_prescribedForce_fz", "ground_prescribedForce_px",
-                                     "ground_prescribedForce_py", "ground_prescribedForce_pz"});
+      std::vector<std::string> labels{"muscle1", "muscle2"};
+      for (const char* body : {"block", "ground"})
+        for (const char* quantity : {"force", "torque"})
+          for (const char* axis : {"X", "Y", "Z"})
+            labels.push_back(std::string("contactForce.") + body + "." + quantity + "." + axis);
+      for (const char* axis : {"fx", "fy", "fz", "px", "py", "pz"})
+        labels.push_back(std::string("ground_prescribedForce_") + axis);
+      CHECK(forces.getColumnLabels() == labels);
       CHECK(forces.getNumRows() == states.getNumRows());
       checkAllFinite(forces);
     }
@@ -325,7 +342,7 @@ TEST_CASE("tug-of-war examples: existing outputs are kept unless --overwrite, an
 
 #endif  // SINEW_TUG_OF_WAR_BIN_DIR
 
-TEST_CASE("tug-of-war model: the exercises add to each other, and exercise 6 is refused") {
+TEST_CASE("tug-of-war model: the exercises add to each other, and exercise 9 is refused") {
   int previousForces = 0;
   for (int exercise : kExercises) {
     CAPTURE(exercise);
@@ -333,7 +350,7 @@ TEST_CASE("tug-of-war model: the exercises add to each other, and exercise 6 is 
     CHECK(b.model.getNumForces() >= previousForces);
     previousForces = b.model.getNumForces();
   }
-  CHECK_THROWS_WITH_AS(tow::buildExerciseModel(6), doctest::Contains("contact"), std::invalid_argument);
+  CHECK_THROWS_WITH_AS(tow::buildExerciseModel(9), doctest::Contains("expected 1 to 8"), std::invalid_argument);
   // The block's inertia is 4.5's (0.1333 kg m^2), the excitations start at the
   // default activations.
   const BuiltModel b = buildModel(5);

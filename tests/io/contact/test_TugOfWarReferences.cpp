@@ -94,12 +94,17 @@ TEST_CASE("tug-of-war complete: the forces match std_tugOfWar_forces.mot (muscle
   const Storage reference = Storage::read(kReferences / "opensim-core/OpenSim/Tests/ExampleMain/std_tugOfWar_forces.mot");
   // Column by column: the same labels in the same order.
   REQUIRE(run.forces.getColumnLabels() == reference.getColumnLabels());
+  double largestMuscle = 0, largestOther = 0;
   for (int c = 0; c < run.forces.getNumColumns(); ++c) {
     const std::string& label = run.forces.getColumnLabel(c);
     CAPTURE(label);
     const double rms = rmsDifference(run.forces, c, reference, c);
-    CHECK(rms < (label.rfind("muscle", 0) == 0 ? 10.0 : 1.0));
+    const bool muscle = label.rfind("muscle", 0) == 0;
+    CHECK(rms < (muscle ? 10.0 : 1.0));
+    (muscle ? largestMuscle : largestOther) = std::max(muscle ? largestMuscle : largestOther, rms);
   }
+  MESSAGE("largest force RMS difference to std_tugOfWar_forces.mot: muscles " << largestMuscle << " N, others "
+                                                                            << largestOther);
 }
 
 TEST_CASE("tug-of-war complete: OpenSim 4.5.2's run of the same example is reproduced, states and forces") {

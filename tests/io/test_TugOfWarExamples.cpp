@@ -340,6 +340,31 @@ TEST_CASE("tug-of-war examples: existing outputs are kept unless --overwrite, an
   CHECK(sinew::test::contains(missing.err, "--out needs a folder"));
 }
 
+TEST_CASE("tug-of-war complete: --guide builds the guide's variant, which reads back and builds") {
+  TempDir scratch;
+  const fs::path dir = scratch.path() / "guide";
+  const Run run = runExample(8, "--guide --out " + quoted(dir), scratch);
+  CHECK(run.exitCode == 0);
+  CHECK(run.err.empty());
+  CHECK(sinew::test::contains(run.out, "the guide's complete tug-of-war"));
+  CHECK(filesIn(dir) == std::set<std::string>{tow::kModelFile, tow::kGuideBlockMeshFile, tow::kStatesFile,
+                                              tow::kStatesDegreesFile, tow::kForcesFile});
+  sinew::io::ModelReadResult read = sinew::io::readOsim(dir / tow::kModelFile, model::ComponentRegistry::standard());
+  CHECK(read.pending.empty());
+  CHECK(read.warnings.empty());
+  model::Model& m = *read.model;
+  CHECK_NOTHROW(m.initSystem());
+  CHECK(m.getConstraint(0).typeName() == std::string("PointOnLineConstraint"));
+  CHECK(static_cast<const model::ContactMesh&>(m.getContactGeometry("cube")).getFilename() == tow::kGuideBlockMeshFile);
+  const auto& contact = static_cast<const model::ContactForce&>(m.getForce("contactForce"));
+  CHECK(contact.getContactParameters(0).getMaterial().stiffness == 1e8);
+  const auto& muscle = static_cast<const model::Thelen2003Muscle&>(m.getForce("muscle1"));
+  CHECK(muscle.getOptimalFiberLength() == 0.1);
+  const Storage states = Storage::read(dir / tow::kStatesFile);
+  CHECK(states.getTime(states.getNumRows() - 1) == tow::kFinalTime);
+  checkAllFinite(states);
+}
+
 #endif  // SINEW_TUG_OF_WAR_BIN_DIR
 
 TEST_CASE("tug-of-war model: the exercises add to each other, and exercise 9 is refused") {

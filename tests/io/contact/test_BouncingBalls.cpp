@@ -102,3 +102,30 @@ TEST_CASE("bouncing balls: Hunt-Crossley and elastic foundation bring the ball t
     for (size_t i = 0; i < first.values.size(); ++i) CHECK(second.values[i] == first.values[i]);
   }
 }
+
+TEST_CASE("bouncing balls: a model whose contact mesh is broken is refused naming the file, the line and the mesh") {
+  sinew::test::TempDir scratch;
+  fs::copy_file(kTestModels / "BouncingBallModelEF.osim", scratch.path() / "ball.osim");
+  // sphere.obj beside it, its last face gone: the mesh is open.
+  const std::string sphere = sinew::test::fileText(kTestModels / "sphere.obj");
+  scratch.write("sphere.obj", sphere.substr(0, sphere.rfind("\nf ") + 1));
+  try {
+    sinew::io::readOsim(scratch.path() / "ball.osim", model::ComponentRegistry::standard());
+    FAIL("the broken mesh was accepted");
+  } catch (const sinew::io::OsimError& e) {
+    const std::string message = e.what();
+    CAPTURE(message);
+    CHECK(e.file() == (scratch.path() / "ball.osim").string());
+    CHECK(e.line() > 0);
+    CHECK(message.find("ContactMesh 'sphere'") != std::string::npos);
+    CHECK(message.find("sphere.obj") != std::string::npos);
+    CHECK(message.find("edge") != std::string::npos);
+  }
+  // Without the file: a warning when read, an error naming it when built.
+  fs::remove(scratch.path() / "sphere.obj");
+  sinew::io::ModelReadResult read =
+      sinew::io::readOsim(scratch.path() / "ball.osim", model::ComponentRegistry::standard());
+  REQUIRE(read.warnings.size() == 1);
+  CHECK(read.warnings.front().message.find("sphere.obj") != std::string::npos);
+  CHECK_THROWS_WITH_AS(read.model->initSystem(), doctest::Contains("sphere.obj"), std::invalid_argument);
+}

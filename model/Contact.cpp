@@ -309,6 +309,39 @@ void ContactForce::getContactPointValues(const State& s, std::vector<double>& va
   }
 }
 
+namespace {
+
+// Only meshes carry elastic-foundation springs: the others take no material.
+void addShape(sinew::ElasticFoundationForce& element, ContactGeometry::EngineShape& shape,
+              const ContactMaterial& material) {
+  if (auto* mesh = std::get_if<sinew::ContactMesh>(&shape)) element.addMesh(std::move(*mesh), material);
+  else if (auto* half = std::get_if<sinew::ContactHalfSpace>(&shape)) element.addHalfSpace(std::move(*half));
+  else element.addSphere(std::get<sinew::ContactSphere>(std::move(shape)));
+}
+
+void addShape(sinew::HuntCrossleyForce& element, ContactGeometry::EngineShape& shape,
+              const ContactMaterial& material) {
+  if (auto* mesh = std::get_if<sinew::ContactMesh>(&shape)) element.addMesh(std::move(*mesh), material);
+  else if (auto* half = std::get_if<sinew::ContactHalfSpace>(&shape)) element.addHalfSpace(std::move(*half), material);
+  else element.addSphere(std::get<sinew::ContactSphere>(std::move(shape)), material);
+}
+
+}  // namespace
+
+template <class Element>
+void ContactForce::addElement(BuildContext& context) const {
+  auto& element = context.system().addForce<Element>(getName(), getTransitionVelocity());
+  try {
+    std::vector<ResolvedGeometry> geometries = resolveGeometries(context);
+    recordReportedBodies(geometries);
+    for (ResolvedGeometry& g : geometries) addShape(element, g.shape, g.material);
+  } catch (const std::invalid_argument& e) {
+    if (std::string_view(e.what()).starts_with(describe())) throw;  // already names this force
+    fail(e.what());
+  }
+  context.recordElement(*this, element);
+}
+
 // ElasticFoundationForce ----------------------------------------------------------------------
 ElasticFoundationForce::ElasticFoundationForce()
     : ComponentBase("ElasticFoundationForce::ContactParametersSet") {}
@@ -321,21 +354,7 @@ void ElasticFoundationForce::addContactParameters(std::vector<std::string> geome
 }
 
 void ElasticFoundationForce::addToSystem(BuildContext& context) const {
-  auto& element = context.system().addForce<sinew::ElasticFoundationForce>(getName(),
-                                                                           getTransitionVelocity());
-  try {
-    std::vector<ResolvedGeometry> geometries = resolveGeometries(context);
-    recordReportedBodies(geometries);
-    for (ResolvedGeometry& g : geometries) {
-      if (auto* mesh = std::get_if<sinew::ContactMesh>(&g.shape)) element.addMesh(std::move(*mesh), g.material);
-      else if (auto* half = std::get_if<sinew::ContactHalfSpace>(&g.shape)) element.addHalfSpace(std::move(*half));
-      else element.addSphere(std::get<sinew::ContactSphere>(std::move(g.shape)));
-    }
-  } catch (const std::invalid_argument& e) {
-    if (std::string_view(e.what()).starts_with(describe())) throw;
-    fail(e.what());
-  }
-  context.recordElement(*this, element);
+  addElement<sinew::ElasticFoundationForce>(context);
 }
 
 const std::vector<ContactPairReport>& ElasticFoundationForce::reports(const State& s) const {
@@ -350,21 +369,7 @@ void HuntCrossleyForce::addContactParameters(std::vector<std::string> geometry, 
 }
 
 void HuntCrossleyForce::addToSystem(BuildContext& context) const {
-  auto& element = context.system().addForce<sinew::HuntCrossleyForce>(getName(), getTransitionVelocity());
-  try {
-    std::vector<ResolvedGeometry> geometries = resolveGeometries(context);
-    recordReportedBodies(geometries);
-    for (ResolvedGeometry& g : geometries) {
-      if (auto* mesh = std::get_if<sinew::ContactMesh>(&g.shape)) element.addMesh(std::move(*mesh), g.material);
-      else if (auto* half = std::get_if<sinew::ContactHalfSpace>(&g.shape))
-        element.addHalfSpace(std::move(*half), g.material);
-      else element.addSphere(std::get<sinew::ContactSphere>(std::move(g.shape)), g.material);
-    }
-  } catch (const std::invalid_argument& e) {
-    if (std::string_view(e.what()).starts_with(describe())) throw;
-    fail(e.what());
-  }
-  context.recordElement(*this, element);
+  addElement<sinew::HuntCrossleyForce>(context);
 }
 
 const std::vector<ContactPairReport>& HuntCrossleyForce::reports(const State& s) const {

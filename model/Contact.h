@@ -191,6 +191,10 @@ class ContactForce : public Force {
   virtual const std::vector<ContactPairReport>& reports(const State& s) const = 0;
   /// Kept at build time for the reporting: each listed geometry's frame name and body.
   void recordReportedBodies(const std::vector<ResolvedGeometry>& geometries) const;
+  /// Adds the engine element (sinew::ElasticFoundationForce or HuntCrossleyForce)
+  /// with every listed geometry; errors name this force.
+  template <class Element>
+  void addElement(BuildContext& context) const;
 
  private:
   struct ReportedBody {

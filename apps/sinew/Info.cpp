@@ -49,6 +49,20 @@ void printForcesAndConstraints(const model::Model& m, std::FILE* out) {
   for (int i = 0; i < m.getNumConstraints(); ++i)
     std::fprintf(out, "  %-24s %s\n", m.getConstraint(i).getName().c_str(),
                  m.getConstraint(i).typeName());
+  if (m.getNumContactGeometries() == 0) return;
+  std::fprintf(out, "Contact geometry (%d):\n", m.getNumContactGeometries());
+  for (int i = 0; i < m.getNumContactGeometries(); ++i) {
+    const model::ContactGeometry& g = m.getContactGeometry(i);
+    std::string detail;
+    if (const auto* mesh = dynamic_cast<const model::ContactMesh*>(&g)) detail = " " + mesh->getFilename();
+    if (const auto* sphere = dynamic_cast<const model::ContactSphere*>(&g)) {
+      char radius[48];
+      std::snprintf(radius, sizeof radius, " radius %g", sphere->getRadius());
+      detail = radius;
+    }
+    std::fprintf(out, "  %-24s %s on %s%s\n", g.getName().c_str(), g.typeName(), g.getFramePath().c_str(),
+                 detail.c_str());
+  }
 }
 
 double totalMass(const model::Model& m) {

@@ -188,7 +188,7 @@ std::string usageText() {
   return "Usage:\n"
          "  sinew info MODEL.osim\n"
          "      bodies, joints, coordinates (ranges, defaults), forces, constraints,\n"
-         "      degrees of freedom and total mass\n"
+         "      contact geometry, degrees of freedom and total mass\n"
          "  sinew simulate MODEL.osim --final-time T [--accuracy A]\n"
          "                 [--integrator rkmerson|dopri5|rk4] [--report-interval DT]\n"
          "                 [--step H] [--controls FILE.xml|FILE.sto | --excitation X]\n"

@@ -6,6 +6,16 @@
 #include "engine/state/SizeCheck.h"
 
 namespace sinew {
+namespace {
+
+/// |p_BS(b) - p_BS(a)| when both points are on one body and neither moves; else -1.
+double rigidLength(const PathPoint& a, const PathPoint& b) {
+  const bool rigid = a.getBody() == b.getBody() && a.getKind() != PathPoint::Kind::Moving &&
+                     b.getKind() != PathPoint::Kind::Moving;
+  return rigid ? (b.getFixedLocationInBody() - a.getFixedLocationInBody()).norm() : -1.0;
+}
+
+}  // namespace
 
 GeometryPath::GeometryPath(const MultibodyTree& tree, std::vector<PathPoint> points,
                            std::string name)
@@ -17,6 +27,17 @@ GeometryPath::GeometryPath(const MultibodyTree& tree, std::vector<PathPoint> poi
       throw std::invalid_argument("GeometryPath '" + name_ + "': " + e.what());
     }
   }
+  rigidLengthFromPrevious_.assign(points_.size(), -1.0);
+  for (int i = 1; i < getNumPoints(); ++i) {
+    const double length = rigidLength(points_[i - 1], points_[i]);
+    rigidLengthFromPrevious_[i] = length;
+    if (length >= 0)
+      rigidLength_ += length;
+    else
+      nonRigidSegments_.emplace_back(i - 1, i);
+  }
+  for (const PathPoint& point : points_)
+    hasConditionalPoints_ |= point.getKind() == PathPoint::Kind::Conditional;
 }
 
 void GeometryPath::resolveCoordinates(const MultibodyTree& tree) {
@@ -30,11 +51,9 @@ PathWorkspace GeometryPath::makeWorkspace(const MultibodyTree& tree) const {
 PathWorkspace GeometryPath::makeWorkspace(int numBodies, int nu) const {
   PathWorkspace ws;
   ws.active.assign(points_.size(), -1);
-  ws.p_GS.assign(points_.size(), Vec3::Zero());
-  ws.r_GS.assign(points_.size(), Vec3::Zero());
-  ws.v_GS.assign(points_.size(), Vec3::Zero());
-  ws.e_G.assign(points_.size(), Vec3::Zero());
-  ws.segmentLength.assign(points_.size(), 0.0);
+  // Each segment pulls at both ends: at most two entries per point.
+  ws.unitBodyForces.assign(2 * points_.size(), PathBodyForce{});
+  ws.unitMovingPointForces.assign(2 * points_.size(), PathMovingPointForce{});
   ws.bodyForces_G.assign(numBodies, SpatialVec::Zero());
   ws.mobilityForces = Vector::Zero(nu);
   ws.generalizedForces = Vector::Zero(nu);
@@ -45,23 +64,65 @@ void GeometryPath::findActivePoints(const MultibodyTree& tree, const State& s,
                                     PathWorkspace& ws) const {
   requireSize("GeometryPath::findActivePoints", "workspace", ws.active.size(), points_.size(),
               "make the workspace with this path's makeWorkspace()");
+  ws.numUnitBodyForces = 0;
+  ws.numUnitMovingPointForces = 0;
+  if (!hasConditionalPoints_) {
+    ws.numActive = getNumPoints();
+    for (int i = 0; i < ws.numActive; ++i) ws.active[i] = i;
+    ws.length = rigidLength_;
+    for (const auto& [a, b] : nonRigidSegments_) addNonRigidSegment(tree, s, a, b, ws);
+    return;
+  }
   ws.numActive = 0;
-  const std::vector<BodyPositionCache>& poses = tree.getCache(s).position;
-  for (int i = 0; i < getNumPoints(); ++i) {
-    const PathPoint& point = points_[i];
-    if (!point.isActive(s)) continue;
-    const Transform& X_GB = poses[point.getBody()].X_GB;
-    ws.active[ws.numActive] = i;
-    ws.r_GS[ws.numActive] = X_GB.rotate(point.calcLocationInBody(s));
-    ws.p_GS[ws.numActive] = X_GB.p() + ws.r_GS[ws.numActive];
-    ++ws.numActive;
-  }
+  for (int i = 0; i < getNumPoints(); ++i)
+    if (points_[i].isActive(s)) ws.active[ws.numActive++] = i;
+  ws.length = 0;
   for (int j = 1; j < ws.numActive; ++j) {
-    const Vec3 d = ws.p_GS[j] - ws.p_GS[j - 1];
-    const double length = d.norm();
-    ws.segmentLength[j] = length;
-    ws.e_G[j] = length > 0 ? Vec3(d / length) : Vec3::Zero();  // coincident: no direction
+    const int a = ws.active[j - 1], b = ws.active[j];
+    const double rigid = rigidSegmentLength(a, b);
+    if (rigid >= 0)
+      ws.length += rigid;
+    else
+      addNonRigidSegment(tree, s, a, b, ws);
   }
+}
+
+double GeometryPath::rigidSegmentLength(int a, int b) const {
+  return b == a + 1 ? rigidLengthFromPrevious_[b] : rigidLength(points_[a], points_[b]);
+}
+
+// A rigid segment only adds its length (see the header). Any other is located
+// in G and pulls its ends toward each other along its unit direction e.
+void GeometryPath::addNonRigidSegment(const MultibodyTree& tree, const State& s, int a, int b,
+                                      PathWorkspace& ws) const {
+  const std::vector<BodyPositionCache>& poses = tree.getCache(s).position;
+  const Transform& X_GA = poses[points_[a].getBody()].X_GB;
+  const Transform& X_GB = poses[points_[b].getBody()].X_GB;
+  const Vec3 r_GA = X_GA.rotate(points_[a].calcLocationInBody(s));  // from A's origin
+  const Vec3 r_GB = X_GB.rotate(points_[b].calcLocationInBody(s));
+  const Vec3 d = (X_GB.p() + r_GB) - (X_GA.p() + r_GA);
+  const double length = d.norm();
+  ws.length += length;
+  if (length == 0) return;  // coincident points: no direction, no force
+  const Vec3 e = d / length;
+  addUnitPull(tree, s, a, r_GA, e, ws);
+  addUnitPull(tree, s, b, r_GB, -e, ws);
+}
+
+// The pull f_G at point i (r_GS from its body's origin, in G) joins its body's
+// spatial force, and a moving point's own entry.
+void GeometryPath::addUnitPull(const MultibodyTree& tree, const State& s, int i,
+                               const Vec3& r_GS, const Vec3& f_G, PathWorkspace& ws) const {
+  const PathPoint& point = points_[i];
+  const BodyIndex body = point.getBody();
+  if (ws.numUnitBodyForces == 0 || ws.unitBodyForces[ws.numUnitBodyForces - 1].body != body)
+    ws.unitBodyForces[ws.numUnitBodyForces++] = PathBodyForce{body, SpatialVec::Zero()};
+  SpatialVec& F_G = ws.unitBodyForces[ws.numUnitBodyForces - 1].F_G;
+  F_G.head<3>() += r_GS.cross(f_G);
+  F_G.tail<3>() += f_G;
+  if (point.getKind() == PathPoint::Kind::Moving)
+    ws.unitMovingPointForces[ws.numUnitMovingPointForces++] =
+        PathMovingPointForce{i, tree.expressGroundVectorInBody(s, body, f_G)};
 }
 
 void GeometryPath::requireTwoActive(const PathWorkspace& ws) const {
@@ -81,9 +142,7 @@ double GeometryPath::calcLength(const MultibodyTree& tree, const State& s,
 
 double GeometryPath::calcLengthOfActive(const PathWorkspace& ws) const {
   requireTwoActive(ws);
-  double length = 0;
-  for (int j = 1; j < ws.numActive; ++j) length += ws.segmentLength[j];
-  return length;
+  return ws.length;
 }
 
 double GeometryPath::calcLengtheningSpeed(const MultibodyTree& tree, const State& s,
@@ -94,20 +153,19 @@ double GeometryPath::calcLengtheningSpeed(const MultibodyTree& tree, const State
 }
 
 double GeometryPath::calcLengtheningSpeedOfActive(const MultibodyTree& tree, const State& s,
-                                                  PathWorkspace& ws) const {
+                                                  const PathWorkspace& ws) const {
   requireTwoActive(ws);
-  // v_GS = station velocity + R_GB dp_BS/dt (the point moving in its body).
   const std::vector<BodyVelocityCache>& velocities = tree.getCache(s).velocity;
-  for (int j = 0; j < ws.numActive; ++j) {
-    const PathPoint& point = points_[ws.active[j]];
-    const SpatialVec& V_GB = velocities[point.getBody()].V_GB;
-    ws.v_GS[j] = V_GB.tail<3>() + V_GB.head<3>().cross(ws.r_GS[j]);
-    if (point.getKind() == PathPoint::Kind::Moving)
-      ws.v_GS[j] += tree.expressVectorInGround(s, point.getBody(), point.calcVelocityInBody(s));
+  double power = 0;  // of the unit tension's forces
+  for (int k = 0; k < ws.numUnitBodyForces; ++k) {
+    const PathBodyForce& unit = ws.unitBodyForces[k];
+    power += unit.F_G.dot(velocities[unit.body].V_GB);
   }
-  double speed = 0;
-  for (int j = 1; j < ws.numActive; ++j) speed += ws.e_G[j].dot(ws.v_GS[j] - ws.v_GS[j - 1]);
-  return speed;
+  for (int k = 0; k < ws.numUnitMovingPointForces; ++k) {
+    const PathMovingPointForce& unit = ws.unitMovingPointForces[k];
+    power += unit.f_B.dot(points_[unit.point].calcVelocityInBody(s));
+  }
+  return -power;
 }
 
 void GeometryPath::addInTension(const MultibodyTree& tree, const State& s, double tension,
@@ -117,25 +175,17 @@ void GeometryPath::addInTension(const MultibodyTree& tree, const State& s, doubl
   addInTensionOfActive(tree, s, tension, ws, forces);
 }
 
-void GeometryPath::addInTensionOfActive(const MultibodyTree& tree, const State& s,
+void GeometryPath::addInTensionOfActive(const MultibodyTree&, const State& s,
                                         double tension, const PathWorkspace& ws,
                                         ForceAccumulator& forces) const {
   requireTwoActive(ws);
-  for (int j = 1; j < ws.numActive; ++j) {
-    if (ws.segmentLength[j] == 0) continue;  // coincident points: no direction, no force
-    const Vec3 f_G = tension * ws.e_G[j];     // on the first end, toward the second
-    const PathPoint& first = points_[ws.active[j - 1]];
-    const PathPoint& second = points_[ws.active[j]];
-    SpatialVec& F_first = forces.bodyForces_G[first.getBody()];
-    SpatialVec& F_second = forces.bodyForces_G[second.getBody()];
-    F_first.head<3>() += ws.r_GS[j - 1].cross(f_G);
-    F_first.tail<3>() += f_G;
-    F_second.head<3>() -= ws.r_GS[j].cross(f_G);
-    F_second.tail<3>() -= f_G;
-    if (first.getKind() == PathPoint::Kind::Moving)
-      first.addInMovingPointForces(tree, s, f_G, forces.mobilityForces);
-    if (second.getKind() == PathPoint::Kind::Moving)
-      second.addInMovingPointForces(tree, s, -f_G, forces.mobilityForces);
+  for (int k = 0; k < ws.numUnitBodyForces; ++k) {
+    const PathBodyForce& unit = ws.unitBodyForces[k];
+    forces.bodyForces_G[unit.body] += tension * unit.F_G;
+  }
+  for (int k = 0; k < ws.numUnitMovingPointForces; ++k) {
+    const PathMovingPointForce& unit = ws.unitMovingPointForces[k];
+    points_[unit.point].addInMovingPointForces(s, tension * unit.f_B, forces.mobilityForces);
   }
 }
 

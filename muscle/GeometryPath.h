@@ -5,8 +5,18 @@
 // the tension is f = -T dL/dq, so the moment arms are r = -dL/dq = the
 // generalized forces of unit tension (qdot = u on the path's coordinates).
 //
+// A segment whose two ends are on one body and neither moves in it is rigid:
+// its length is constant, and the equal and opposite pulls at its ends, along
+// the line joining them, have no net force or moment on that body, nor power.
+// So only the other segments (those that cross between bodies, or end on a
+// moving point) are located in G; each evaluation reduces them, at Position,
+// to the spatial force a unit tension applies to each body the path touches.
+// The lengthening speed is minus the power of those forces, and a tension T
+// applies T times them: nothing is recomputed per stage.
+//
 // The path is immutable; per-evaluation data lives in a PathWorkspace made
 // once by makeWorkspace(), so no evaluation allocates.
+#include <utility>
 #include <vector>
 
 #include "engine/system/ForceElement.h"
@@ -14,14 +24,30 @@
 
 namespace sinew {
 
+/// The spatial force a unit tension applies to one body through the ends of
+/// the path's non-rigid segments on it: sum of [r_GS x f_GS; f_GS], about Bo, in G.
+struct PathBodyForce {
+  BodyIndex body;
+  SpatialVec F_G = SpatialVec::Zero();
+};
+
+/// A unit tension's pull on a moving point, expressed in its body (f_B . dp_BS/dq
+/// is the pull's share of the point's own coordinates' mobility forces).
+struct PathMovingPointForce {
+  int point = -1;  ///< index into the path's points
+  Vec3 f_B = Vec3::Zero();
+};
+
 struct PathWorkspace {
-  std::vector<int> active;           ///< indices of the active points, in order
+  std::vector<int> active;  ///< indices of the active points, in order
   int numActive = 0;
-  std::vector<Vec3> p_GS;            ///< active point locations, in G
-  std::vector<Vec3> r_GS;            ///< each from its body's origin: R_GB p_BS
-  std::vector<Vec3> v_GS;            ///< active point velocities, in G
-  std::vector<Vec3> e_G;             ///< unit direction of segment j (points j-1 to j); 0 if degenerate
-  std::vector<double> segmentLength; ///< |p_GS[j] - p_GS[j-1]|
+  double length = 0;        ///< of the active polyline
+  /// What a unit tension applies (Position stage); consecutive entries on one
+  /// body are merged.
+  std::vector<PathBodyForce> unitBodyForces;
+  int numUnitBodyForces = 0;
+  std::vector<PathMovingPointForce> unitMovingPointForces;
+  int numUnitMovingPointForces = 0;
   std::vector<SpatialVec> bodyForces_G;
   Vector mobilityForces;
   Vector generalizedForces;
@@ -43,10 +69,10 @@ class GeometryPath {
   /// The same for a tree of numBodies bodies (ground included) and nu mobilities.
   PathWorkspace makeWorkspace(int numBodies, int nu) const;
 
-  /// Fills ws.active, ws.numActive, ws.p_GS, ws.r_GS and the segments' lengths and
-  /// unit directions. Needs the tree's positions (a
-  /// force element calls it while the System realizes Position; the *OfActive
-  /// functions below likewise do not check the stage).
+  /// Fills ws: the active points, the length and the unit tension's forces.
+  /// Needs the tree's positions (a force element calls it while the System
+  /// realizes Position; the *OfActive functions below likewise do not check the
+  /// stage).
   void findActivePoints(const MultibodyTree& tree, const State& s, PathWorkspace& ws) const;
   /// Sum of the segment lengths (Position stage). Throws std::runtime_error
   /// when fewer than two points are active.
@@ -58,11 +84,12 @@ class GeometryPath {
   /// segment's ends pulling them together (Position stage).
   void addInTension(const MultibodyTree& tree, const State& s, double tension,
                     PathWorkspace& ws, ForceAccumulator& forces) const;
-  /// The same three on the active points ws already holds (findActivePoints at
-  /// this State's q), so one evaluation finds them once.
+  /// The same three from what findActivePoints left in ws at this State's q, so
+  /// one evaluation finds the geometry once: dL/dt = -(sum F_G . V_GB + sum
+  /// f_B . dp_BS/dt), minus the power of the unit tension's forces.
   double calcLengthOfActive(const PathWorkspace& ws) const;
   double calcLengtheningSpeedOfActive(const MultibodyTree& tree, const State& s,
-                                      PathWorkspace& ws) const;
+                                      const PathWorkspace& ws) const;
   void addInTensionOfActive(const MultibodyTree& tree, const State& s, double tension,
                             const PathWorkspace& ws, ForceAccumulator& forces) const;
   /// Generalized forces of unit tension, r = -dL/du, one per mobility, in
@@ -72,9 +99,21 @@ class GeometryPath {
 
  private:
   void requireTwoActive(const PathWorkspace& ws) const;
+  /// The length of the segment from point a to point b (a < b) if it is rigid, else -1.
+  double rigidSegmentLength(int a, int b) const;
+  void addNonRigidSegment(const MultibodyTree& tree, const State& s, int a, int b,
+                          PathWorkspace& ws) const;
+  void addUnitPull(const MultibodyTree& tree, const State& s, int i, const Vec3& r_GS,
+                   const Vec3& f_G, PathWorkspace& ws) const;
 
   std::string name_;
   std::vector<PathPoint> points_;
+  std::vector<double> rigidLengthFromPrevious_;  ///< of segment i-1 to i, or -1
+  // Without conditional points every point is always active, so the segments
+  // are known once: their rigid ones' total length and the others' ends.
+  bool hasConditionalPoints_ = false;
+  double rigidLength_ = 0;
+  std::vector<std::pair<int, int>> nonRigidSegments_;
 };
 
 }  // namespace sinew

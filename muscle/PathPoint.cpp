@@ -125,10 +125,9 @@ Vec3 PathPoint::calcVelocityInBody(const State& s) const {
   return v;
 }
 
-void PathPoint::addInMovingPointForces(const MultibodyTree& tree, const State& s,
-                                       const Vec3& f_G, Vector& mobilityForces) const {
+void PathPoint::addInMovingPointForces(const State& s, const Vec3& f_B,
+                                       Vector& mobilityForces) const {
   if (kind_ != Kind::Moving) return;
-  const Vec3 f_B = tree.expressGroundVectorInBody(s, body_, f_G);
   for (int k = 0; k < 3; ++k)
     if (functions_[k]) mobilityForces[functionCoordinates_[k].u] += f_B[k] * componentSlope(k, s);
 }

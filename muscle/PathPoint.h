@@ -63,16 +63,18 @@ class PathPoint {
     const double q = s.getQ()[rangeCoordinate_.q];
     return rangeMin_ <= q && q <= rangeMax_;
   }
+  /// p_BS of a fixed or conditional point (of a moving one, the components
+  /// that no function gives).
+  const Vec3& getFixedLocationInBody() const { return p_BS_; }
   /// Location in the body frame (Time stage or later).
   Vec3 calcLocationInBody(const State& s) const {
     return kind_ == Kind::Moving ? calcMovingLocation(s) : p_BS_;
   }
   /// d p_BS / dt in the body frame (Velocity stage); zero unless moving.
   Vec3 calcVelocityInBody(const State& s) const;
-  /// Adds to f the mobility forces of a force f_G applied at this point that
-  /// come from the point moving in its body: f_u += f_G . R_GB dp_BS/dq.
-  void addInMovingPointForces(const MultibodyTree& tree, const State& s, const Vec3& f_G,
-                              Vector& mobilityForces) const;
+  /// Adds to f the mobility forces of a force f_B (expressed in the body) applied
+  /// at this point that come from the point moving in its body: f_u += f_B . dp_BS/dq.
+  void addInMovingPointForces(const State& s, const Vec3& f_B, Vector& mobilityForces) const;
 
  private:
   PathPoint(std::string name, Kind kind, BodyIndex body, const Vec3& p_BS);

@@ -46,6 +46,7 @@ void ConstraintSet::build(const System& system, StateLayout& layout) {
   equations.holonomicRow.assign(n, -1);
   equations.nonholonomicRow.assign(n, -1);
   equations.active.reserve(n);
+  equations.enabled.reserve(n);
   equationsIndex_ = layout.addCacheEntry("constraints: equations", Stage::Instance,
                                          std::move(equations));
   Jacobian jacobian;
@@ -113,10 +114,13 @@ const ConstraintSet::Equations& ConstraintSet::equations(const State& s) const {
   Equations& e = s.updCacheEntry(equationsIndex_);
   if (s.isCacheEntryValid(equationsIndex_)) return e;
   e.active.clear();
+  e.enabled.clear();
   int mp = 0, mv = 0;
   for (int i = 0; i < size(); ++i) {
     const Constraint& c = *constraints_[i];
-    const bool on = c.getNumEquations() > 0 && c.isEnabled(s);
+    const bool enabled = c.isEnabled(s);
+    if (enabled) e.enabled.push_back(i);
+    const bool on = c.getNumEquations() > 0 && enabled;
     e.holonomicRow[i] = on ? mp : -1;
     if (on) {
       e.active.push_back(i);
@@ -225,6 +229,7 @@ double ConstraintSet::positionErrorNorm(const State& s) const {
 
 double ConstraintSet::velocityErrorNorm(const State& s) const {
   const Equations& e = equations(s);
+  if (e.m == 0) return 0;
   Workspace& ws = workspace(s);
   const MultibodyTree& tree = system_->getTree();
   for (int b = 0; b < tree.getNumBodies(); ++b)
@@ -397,11 +402,13 @@ void ConstraintSet::realizeAcceleration(const State& s, const Vector& mobilityFo
                                         const std::vector<SpatialVec>& bodyForces_G) const {
   const Equations& e = equations(s);
   Results& results = s.updCacheEntry(resultsIndex_);
+  if (e.m == 0 && results.forcesZero) return;
   for (ConstraintForces& f : results.forces) {
     f.multipliers.setZero();
     for (SpatialVec& F : f.bodyForces_G) F.setZero();
     f.mobilityForces.setZero();
   }
+  results.forcesZero = e.m == 0;
   if (e.m == 0) return;
   const MultibodyTree& tree = system_->getTree();
   Workspace& ws = workspace(s);

@@ -18,6 +18,7 @@ struct ConstraintSet::Equations {
   std::vector<int> holonomicRow;     ///< per constraint; -1 if disabled
   std::vector<int> nonholonomicRow;  ///< per constraint; -1 if disabled
   std::vector<int> active;           ///< enabled constraints that have equations
+  std::vector<int> enabled;          ///< every enabled constraint (clamps too)
 };
 
 // Position stage (lazy): the constraint Jacobian, maxEquations x nu.
@@ -38,6 +39,7 @@ struct ConstraintSet::Dynamics {
 struct ConstraintSet::Results {
   Vector lambda;
   std::vector<ConstraintForces> forces;
+  bool forcesZero = false;  ///< every entry of `forces` is zero (nothing to clear)
 };
 
 // Scratch, sized at build time.

@@ -47,27 +47,31 @@ void ConstraintSet::scaledMinimumNormSolve(const State& s, int rows, const Vecto
   du.array() *= ws.uScale.array();
 }
 
+// Only enabled constraints clamp; with none (and no quaternion) q stays as it is.
 bool ConstraintSet::clampQ(State& s) const {
   const MultibodyTree& tree = system_->getTree();
+  system_->realize(s, Stage::Instance);  // which constraints are enabled
+  const Equations& e = equations(s);
   Workspace& ws = workspace(s);
   ws.qWork = s.getQ();
-  tree.normalizeQ(ws.qWork);
-  const ConstraintContext ctx(tree, s);
-  for (const auto& c : constraints_)
-    if (c->isEnabled(s)) c->clampQ(ctx, ws.qWork);
-  if (ws.qWork == s.getQ()) return false;
+  bool any = tree.normalizeQ(ws.qWork);
+  if (!e.enabled.empty()) {
+    const ConstraintContext ctx(tree, s);
+    for (int i : e.enabled) any |= constraints_[i]->clampQ(ctx, ws.qWork);
+  }
+  if (!any || ws.qWork == s.getQ()) return false;
   s.updQ() = ws.qWork;
   return true;
 }
 
 bool ConstraintSet::clampU(State& s) const {
-  const MultibodyTree& tree = system_->getTree();
+  const Equations& e = equations(s);
+  if (e.enabled.empty()) return false;
   Workspace& ws = workspace(s);
   ws.uWork = s.getU();
   bool any = false;
-  const ConstraintContext ctx(tree, s);
-  for (const auto& c : constraints_)
-    if (c->isEnabled(s)) any |= c->clampU(ctx, ws.uWork);
+  const ConstraintContext ctx(system_->getTree(), s);
+  for (int i : e.enabled) any |= constraints_[i]->clampU(ctx, ws.uWork);
   if (!any || ws.uWork == s.getU()) return false;
   s.updU() = ws.uWork;
   return true;

@@ -308,8 +308,9 @@ bool Integrator::tryStep(double t1, bool limited, bool& changed) {
   bool converged = true;
   if (std::isfinite(err) && err <= std::pow(2.0, getErrorOrder()) * accuracy_) {
     converged = project(advanced_, true, changed);
-    // Projection may also trim the error estimate's constraint-normal part.
-    if (converged && (changed || system_.getNumConstraints() > 0)) {
+    // A projection that moved the candidate may also have trimmed the error
+    // estimate's constraint-normal part (it trims it only when it moves it).
+    if (converged && changed) {
       joinErrorEstimate();
       readY(advanced_, yAdv_);
       err = calcErrorNorm();

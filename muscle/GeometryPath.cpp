@@ -91,6 +91,26 @@ double GeometryPath::rigidSegmentLength(int a, int b) const {
   return b == a + 1 ? rigidLengthFromPrevious_[b] : rigidLength(points_[a], points_[b]);
 }
 
+// The pull f_G at point i (r_GS from its body's origin, in G) joins its body's
+// spatial force, and a moving point's own entry.
+inline void GeometryPath::addUnitPull(const MultibodyTree& tree, const State& s, int i,
+                                      const Vec3& r_GS, const Vec3& f_G,
+                                      PathWorkspace& ws) const {
+  const PathPoint& point = points_[i];
+  const BodyIndex body = point.getBody();
+  if (ws.numUnitBodyForces == 0 || ws.unitBodyForces[ws.numUnitBodyForces - 1].body != body) {
+    PathBodyForce& added = ws.unitBodyForces[ws.numUnitBodyForces++];
+    added.body = body;
+    added.F_G.setZero();
+  }
+  SpatialVec& F_G = ws.unitBodyForces[ws.numUnitBodyForces - 1].F_G;
+  F_G.head<3>() += r_GS.cross(f_G);
+  F_G.tail<3>() += f_G;
+  if (point.getKind() == PathPoint::Kind::Moving)
+    ws.unitMovingPointForces[ws.numUnitMovingPointForces++] =
+        PathMovingPointForce{i, tree.expressGroundVectorInBody(s, body, f_G)};
+}
+
 // A rigid segment only adds its length (see the header). Any other is located
 // in G and pulls its ends toward each other along its unit direction e.
 void GeometryPath::addNonRigidSegment(const MultibodyTree& tree, const State& s, int a, int b,
@@ -107,22 +127,6 @@ void GeometryPath::addNonRigidSegment(const MultibodyTree& tree, const State& s,
   const Vec3 e = d / length;
   addUnitPull(tree, s, a, r_GA, e, ws);
   addUnitPull(tree, s, b, r_GB, -e, ws);
-}
-
-// The pull f_G at point i (r_GS from its body's origin, in G) joins its body's
-// spatial force, and a moving point's own entry.
-void GeometryPath::addUnitPull(const MultibodyTree& tree, const State& s, int i,
-                               const Vec3& r_GS, const Vec3& f_G, PathWorkspace& ws) const {
-  const PathPoint& point = points_[i];
-  const BodyIndex body = point.getBody();
-  if (ws.numUnitBodyForces == 0 || ws.unitBodyForces[ws.numUnitBodyForces - 1].body != body)
-    ws.unitBodyForces[ws.numUnitBodyForces++] = PathBodyForce{body, SpatialVec::Zero()};
-  SpatialVec& F_G = ws.unitBodyForces[ws.numUnitBodyForces - 1].F_G;
-  F_G.head<3>() += r_GS.cross(f_G);
-  F_G.tail<3>() += f_G;
-  if (point.getKind() == PathPoint::Kind::Moving)
-    ws.unitMovingPointForces[ws.numUnitMovingPointForces++] =
-        PathMovingPointForce{i, tree.expressGroundVectorInBody(s, body, f_G)};
 }
 
 void GeometryPath::requireTwoActive(const PathWorkspace& ws) const {

@@ -61,6 +61,7 @@ State::State(std::shared_ptr<const StateLayout> layout, std::uint64_t systemId)
   for (const DiscreteVariableInfo& d : l.discrete) discrete_.push_back(d.defaultValue);
   for (const CacheEntryInfo& c : l.cache) cache_.push_back(c.prototype->clone());
   cacheValid_.assign(cache_.size(), 0);
+  validEntries_.assign(cache_.size(), -1);
   stage_ = Stage::Model;
 }
 
@@ -77,6 +78,8 @@ State::State(const State& other)
       udot_(other.udot_),
       zdot_(other.zdot_),
       cacheValid_(other.cacheValid_),
+      validEntries_(other.validEntries_),
+      numValidEntries_(other.numValidEntries_),
       stage_(other.stage_) {
   cache_.reserve(other.cache_.size());
   for (const auto& entry : other.cache_) cache_.push_back(entry->clone());
@@ -139,11 +142,6 @@ void State::setInstanceParameter(int i, double value) {
   backUpTo(Stage::Model);
 }
 
-const Vector& State::getDiscreteVariable(int i) const {
-  requireIndex("State::getDiscreteVariable", i, discrete_.size());
-  return discrete_[i];
-}
-
 Vector& State::updDiscreteVariable(int i) {
   requireIndex("State::updDiscreteVariable", i, discrete_.size());
   backUpTo(previous(layout_->discrete[i].invalidates));
@@ -168,7 +166,9 @@ void State::markCacheEntryValid(int i) const {
         << "; realize to " << stageName(info.dependsOn) << " before computing it";
     throw std::logic_error(out.str());
   }
+  if (cacheValid_[i]) return;
   cacheValid_[i] = 1;
+  validEntries_[numValidEntries_++] = i;
 }
 
 void State::backUpTo(Stage s) const {
@@ -176,13 +176,25 @@ void State::backUpTo(Stage s) const {
   stage_ = s;
   if (!layout_) return;
   const auto& infos = layout_->cache;
-  for (size_t i = 0; i < infos.size(); ++i)
-    if (infos[i].dependsOn > s) cacheValid_[i] = 0;
+  int kept = 0;
+  for (int k = 0; k < numValidEntries_; ++k) {
+    const int i = validEntries_[k];
+    if (infos[i].dependsOn > s)
+      cacheValid_[i] = 0;
+    else
+      validEntries_[kept++] = i;
+  }
+  numValidEntries_ = kept;
 }
 
 void State::throwBadCacheIndex(int i) const {
   requireIndex("State cache access", i, cache_.size());
   throw std::logic_error("State cache access: invalid index");  // not reached
+}
+
+void State::throwBadIndex(const char* caller, int i) const {
+  requireIndex(caller, i, discrete_.size());
+  throw std::logic_error("State: invalid index");  // not reached
 }
 
 void State::throwStageError(Stage required, const char* caller) const {

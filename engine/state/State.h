@@ -98,7 +98,10 @@ class State {
   double getInstanceParameter(int i) const;
   void setInstanceParameter(int i, double value);
   int getNumDiscreteVariables() const { return static_cast<int>(discrete_.size()); }
-  const Vector& getDiscreteVariable(int i) const;
+  const Vector& getDiscreteVariable(int i) const {
+    if (static_cast<size_t>(i) >= discrete_.size()) throwBadIndex("State::getDiscreteVariable", i);
+    return discrete_[i];
+  }
   Vector& updDiscreteVariable(int i);
   const DiscreteVariableInfo& getDiscreteVariableInfo(int i) const;
 
@@ -133,6 +136,7 @@ class State {
     return i;
   }
   [[noreturn]] void throwBadCacheIndex(int i) const;
+  [[noreturn]] void throwBadIndex(const char* caller, int i) const;
   [[noreturn]] void throwStageError(Stage required, const char* caller) const;
 
   std::shared_ptr<const StateLayout> layout_;
@@ -144,6 +148,9 @@ class State {
   mutable Vector qdot_, udot_, zdot_;
   mutable std::vector<std::unique_ptr<CacheEntryBase>> cache_;
   mutable std::vector<char> cacheValid_;
+  /// The entries marked valid, first numValidEntries_ (so backing up visits only them).
+  mutable std::vector<int> validEntries_;
+  mutable int numValidEntries_ = 0;
   mutable Stage stage_ = Stage::Empty;
 };
 

@@ -200,6 +200,55 @@ TEST_CASE("GeometryPath: power of the tension equals -T times the lengthening sp
   CHECK(total.tail<3>().norm() < 1e-12);
 }
 
+TEST_CASE("GeometryPath: runs of points on one body (rigid segments) keep length, moment arms and power") {
+  const auto system = pinChain(2);
+  const MultibodyTree& tree = system->getTree();
+  std::vector<PathPoint> points = {
+      PathPoint::fixed("origin", kGround, Vec3(0.3, 0.2, 0.05)),
+      PathPoint::fixed("via1", BodyIndex(1), Vec3(0.1, -0.6, -0.02)),
+      PathPoint::fixed("via2", BodyIndex(1), Vec3(0.15, -0.8, 0.01)),
+      PathPoint::fixed("via3", BodyIndex(1), Vec3(0.05, -1.0, 0.0)),
+      PathPoint::fixed("insertion", BodyIndex(2), Vec3(-0.05, -0.5, 0.03))};
+  const GeometryPath path(tree, points);
+  for (const Vector& q : {Vector((Vector(2) << 0.4, -0.9).finished()),
+                          Vector((Vector(2) << -1.1, 1.7).finished())}) {
+    // Length: the polyline through every point located in G.
+    const State s = stateAt(*system, q, Vector::Zero(2));
+    double expected = 0;
+    for (size_t i = 1; i < points.size(); ++i) {
+      const auto p_G = [&](const PathPoint& point) {
+        const Transform& X_GB = tree.getBodyTransform(s, point.getBody());
+        return Vec3(X_GB.p() + X_GB.rotate(point.getFixedLocationInBody()));
+      };
+      expected += (p_G(points[i]) - p_G(points[i - 1])).norm();
+    }
+    CHECK(lengthAt(*system, path, q) == doctest::Approx(expected).epsilon(1e-14));
+    CHECK(momentArmError(*system, path, q) < 1e-8);
+  }
+  // A moving point on the same body makes its segments non-rigid: power still balances.
+  std::array<std::unique_ptr<Function>, 3> functions;
+  functions[0] = std::make_unique<Sine>(0.1, 2.0, 0.3);
+  const PathCoordinate q2 = PathCoordinate::of(tree, BodyIndex(2), 0);
+  points.insert(points.begin() + 3, PathPoint::moving("slider", BodyIndex(1), Vec3(0, -0.9, 0.02),
+                                                      std::move(functions), {q2, {}, {}}));
+  const GeometryPath withMoving(tree, std::move(points));
+  const Vector u = (Vector(2) << -0.6, 2.1).finished();
+  const State s = stateAt(*system, (Vector(2) << 0.7, 0.2).finished(), u);
+  PathWorkspace ws = withMoving.makeWorkspace(tree);
+  std::vector<SpatialVec> bodyForces(tree.getNumBodies(), SpatialVec::Zero());
+  Vector mobilityForces = Vector::Zero(tree.nu());
+  ForceAccumulator forces{bodyForces, mobilityForces};
+  withMoving.addInTension(tree, s, 2.0, ws, forces);
+  Vector f;
+  tree.multiplyBySystemJacobianTranspose(s, bodyForces, f);
+  f += mobilityForces;
+  const double speed = withMoving.calcLengtheningSpeed(tree, s, ws);
+  CHECK(f.dot(u) == doctest::Approx(-2.0 * speed).epsilon(1e-12));
+  CHECK(speed == doctest::Approx(lengthSlope(*system, withMoving, (Vector(2) << 0.7, 0.2).finished(), u))
+                     .epsilon(1e-7));
+  CHECK(momentArmError(*system, withMoving, (Vector(2) << 0.7, 0.2).finished()) < 1e-7);
+}
+
 TEST_CASE("GeometryPath: bad input is reported with the path and point names") {
   const auto system = pinChain(1);
   const MultibodyTree& tree = system->getTree();

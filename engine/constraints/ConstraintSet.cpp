@@ -31,6 +31,11 @@ void ConstraintSet::build(const System& system, StateLayout& layout) {
   const MultibodyTree& tree = system.getTree();
   const int nb = tree.getNumBodies(), nu = tree.nu(), nq = tree.nq();
   maxEquations_ = 0;
+  hasRedundantCoordinates_ = false;
+  for (int b = 0; b < nb; ++b) {
+    const Body& body = tree.getBody(BodyIndex(b));
+    hasRedundantCoordinates_ |= body.nq != body.nu;
+  }
   size_t maxBodies = 0, maxMobilities = 0;
   for (auto& c : constraints_) {
     c->bind(tree);
@@ -107,6 +112,12 @@ void ConstraintSet::requireBuilt(const char* caller) const {
 
 ConstraintSet::Workspace& ConstraintSet::workspace(const State& s) const {
   return s.updCacheEntry(workspaceIndex_);
+}
+
+bool ConstraintSet::isProjectionIdentity(const State& s) const {
+  requireBuilt("ConstraintSet::isProjectionIdentity");
+  system_->realize(s, Stage::Instance);
+  return !hasRedundantCoordinates_ && equations(s).enabled.empty();
 }
 
 const ConstraintSet::Equations& ConstraintSet::equations(const State& s) const {

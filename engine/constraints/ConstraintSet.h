@@ -91,6 +91,11 @@ class ConstraintSet {
   /// Active holonomic / total equations (Instance stage).
   int getNumHolonomicEquations(const State& s) const;
   int getNumEquations(const State& s) const;
+  /// True when projecting s can change nothing, neither q, u nor an error
+  /// estimate: no constraint is enabled (clamps included) and no coordinate is
+  /// redundant (a quaternion, nq > nu on its body, is what projectQ normalizes).
+  /// Realizes Instance.
+  bool isProjectionIdentity(const State& s) const;
   /// First row of constraint i's holonomic / nonholonomic equations; -1 if disabled.
   int getHolonomicRow(const State& s, int i) const;
   int getNonholonomicRow(const State& s, int i) const;
@@ -172,6 +177,7 @@ class ConstraintSet {
   std::vector<std::unique_ptr<Constraint>> constraints_;
   const System* system_ = nullptr;
   int maxEquations_ = 0;
+  bool hasRedundantCoordinates_ = false;  ///< some body has nq != nu
   CacheIndex<Equations> equationsIndex_;
   CacheIndex<Jacobian> jacobianIndex_;
   CacheIndex<Dynamics> dynamicsIndex_;

@@ -306,7 +306,10 @@ bool Integrator::tryStep(double t1, bool limited, bool& changed) {
   splitErrorEstimate();
   double err = finite ? calcErrorNorm() : std::numeric_limits<double>::quiet_NaN();
   bool converged = true;
-  if (std::isfinite(err) && err <= std::pow(2.0, getErrorOrder()) * accuracy_) {
+  // Nothing to project (no enabled constraint, no quaternion): the candidate and
+  // its error stand as they are.
+  if (std::isfinite(err) && err <= std::pow(2.0, getErrorOrder()) * accuracy_ &&
+      !system_.getConstraints().isProjectionIdentity(advanced_)) {
     converged = project(advanced_, true, changed);
     // A projection that moved the candidate may also have trimmed the error
     // estimate's constraint-normal part (it trims it only when it moves it).

@@ -51,6 +51,8 @@
 // error exceeds Simbody's projection limit max(2 tol, sqrt(tol)) is not projected.
 // A projection that does not converge rejects the attempt (h shrinks 10x), and is
 // counted as a projection failure. After projection the error norm is recomputed.
+// A candidate of a System with nothing to project (ConstraintSet::isProjectionIdentity:
+// no enabled constraint, no quaternion) is left as it is, which projecting it would do.
 // Initial and interpolated states are projected without the limit (Simbody forces a
 // projection of the initial state even when it is within tolerance; Sinew projects
 // it only when needed, a difference below 0.1 tol).

@@ -31,6 +31,11 @@ void ConstraintSet::build(const System& system, StateLayout& layout) {
   const MultibodyTree& tree = system.getTree();
   const int nb = tree.getNumBodies(), nu = tree.nu(), nq = tree.nq();
   maxEquations_ = 0;
+  hasRedundantCoordinates_ = false;
+  for (int b = 0; b < nb; ++b) {
+    const Body& body = tree.getBody(BodyIndex(b));
+    hasRedundantCoordinates_ |= body.nq != body.nu;
+  }
   size_t maxBodies = 0, maxMobilities = 0;
   for (auto& c : constraints_) {
     c->bind(tree);
@@ -46,6 +51,7 @@ void ConstraintSet::build(const System& system, StateLayout& layout) {
   equations.holonomicRow.assign(n, -1);
   equations.nonholonomicRow.assign(n, -1);
   equations.active.reserve(n);
+  equations.enabled.reserve(n);
   equationsIndex_ = layout.addCacheEntry("constraints: equations", Stage::Instance,
                                          std::move(equations));
   Jacobian jacobian;
@@ -108,15 +114,24 @@ ConstraintSet::Workspace& ConstraintSet::workspace(const State& s) const {
   return s.updCacheEntry(workspaceIndex_);
 }
 
+bool ConstraintSet::isProjectionIdentity(const State& s) const {
+  requireBuilt("ConstraintSet::isProjectionIdentity");
+  system_->realize(s, Stage::Instance);
+  return !hasRedundantCoordinates_ && equations(s).enabled.empty();
+}
+
 const ConstraintSet::Equations& ConstraintSet::equations(const State& s) const {
   s.requireStage(Stage::Instance, "ConstraintSet (active equations)");
   Equations& e = s.updCacheEntry(equationsIndex_);
   if (s.isCacheEntryValid(equationsIndex_)) return e;
   e.active.clear();
+  e.enabled.clear();
   int mp = 0, mv = 0;
   for (int i = 0; i < size(); ++i) {
     const Constraint& c = *constraints_[i];
-    const bool on = c.getNumEquations() > 0 && c.isEnabled(s);
+    const bool enabled = c.isEnabled(s);
+    if (enabled) e.enabled.push_back(i);
+    const bool on = c.getNumEquations() > 0 && enabled;
     e.holonomicRow[i] = on ? mp : -1;
     if (on) {
       e.active.push_back(i);
@@ -225,6 +240,7 @@ double ConstraintSet::positionErrorNorm(const State& s) const {
 
 double ConstraintSet::velocityErrorNorm(const State& s) const {
   const Equations& e = equations(s);
+  if (e.m == 0) return 0;
   Workspace& ws = workspace(s);
   const MultibodyTree& tree = system_->getTree();
   for (int b = 0; b < tree.getNumBodies(); ++b)
@@ -397,11 +413,13 @@ void ConstraintSet::realizeAcceleration(const State& s, const Vector& mobilityFo
                                         const std::vector<SpatialVec>& bodyForces_G) const {
   const Equations& e = equations(s);
   Results& results = s.updCacheEntry(resultsIndex_);
+  if (e.m == 0 && results.forcesZero) return;
   for (ConstraintForces& f : results.forces) {
     f.multipliers.setZero();
     for (SpatialVec& F : f.bodyForces_G) F.setZero();
     f.mobilityForces.setZero();
   }
+  results.forcesZero = e.m == 0;
   if (e.m == 0) return;
   const MultibodyTree& tree = system_->getTree();
   Workspace& ws = workspace(s);

@@ -2,21 +2,36 @@
 // the ground-frame form of Jain 2011, Algorithm 7.1) and M^-1 v with the same
 // articulated inertias. The inward passes pull from the children (each body
 // adds its children's phi P+ phi^T and phi z+), so every body is finished in
-// one visit and forward dynamics can compute P and z in the same loop.
+// one visit.
+//
+// The bias force is split so that it needs only P+, which is cached with G
+// and D^-1 while q stays: with w = b - F + sum phi z+ (all of z but P a),
+//   eps' = tau - H^T w,  nu' = D^-1 eps',  z+ = P+ a + w + G eps',
+// and the outward step folds in the rest of Table 7.1's nu (-G^T a):
+//   udot = nu' - G^T (A+ + a),  A = A+ + a + H udot.
+// P itself lives only while its body's inertia step runs.
 #include "engine/spatial/SmallKernels.h"
 #include "engine/tree/MultibodyTree.h"
 
 namespace sinew {
 namespace {
 
-// Inputs: P (complete: body inertia plus children), H. Outputs: D^-1, G = P H
-// D^-1 and, when the parent is a body (Ground reads nothing), P+ = P - G H^T P,
-// which is what the parent sees through the joint.
+// Inputs: the body's spatial inertia about Bo, its children's P+.
+// Output: P = M_Bo + sum over children of phi P+ phi^T (Featherstone 2008, Table 7.1).
+SINEW_ALWAYS_INLINE void gatherArticulatedInertia(const Body& body,
+                                                  const std::vector<BodyPositionCache>& pc,
+                                                  const std::vector<BodyArticulatedCache>& ac,
+                                                  int b, ArticulatedInertia& P) {
+  P.assign(pc[b].M_Bo_G);
+  for (BodyIndex child : body.children) ac[child].Pplus.addShiftedTo(P, pc[child].p_PoBo_G);
+}
+
+// Inputs: P, H. Outputs: D^-1, G = P H D^-1 and, when the parent is a body
+// (Ground reads nothing), P+ = P - G H^T P, what the parent sees through the joint.
 template <int N>
-void articulatedKernelMobile(int nu, const BodyPositionCache& pc, BodyArticulatedCache& ac,
-                             bool formPplus) {
+void articulatedKernelMobile(int nu, const BodyPositionCache& pc, const ArticulatedInertia& P,
+                             BodyArticulatedCache& ac, bool formPplus) {
   const auto H = firstColumns<N>(pc.H_GB, nu);
-  const ArticulatedInertia& P = ac.P;
   JointMatrix<N> PH(6, nu);
   PH.template topRows<3>().noalias() = P.A * H.template topRows<3>();
   PH.template topRows<3>().noalias() += P.B * H.template bottomRows<3>();
@@ -37,8 +52,9 @@ void articulatedKernelMobile(int nu, const BodyPositionCache& pc, BodyArticulate
 // The same for one mobility (Pin, Slider, Screw): y = P h, D = h^T y, G = y / D,
 // and P+ = P - y y^T / D, a symmetric rank-1 downdate (Featherstone 2008, Table 7.1).
 // A Pin whose axis passes through Bo has no linear part, which halves y = P h.
-void articulatedKernelOne(const BodyPositionCache& pc, BodyArticulatedCache& ac, bool formPplus) {
-  const ArticulatedInertia& P = ac.P;
+SINEW_ALWAYS_INLINE void articulatedKernelOne(const BodyPositionCache& pc,
+                                              const ArticulatedInertia& P,
+                                              BodyArticulatedCache& ac, bool formPplus) {
   const Vec3 ha = pc.H_GB.col(0).head<3>(), hl = pc.H_GB.col(0).tail<3>();
   Vec3 ya = mulSymmetric(P.A, ha), yl = mulTransposed(P.B, ha);
   if (!hl.isZero(0.0)) {
@@ -56,96 +72,98 @@ void articulatedKernelOne(const BodyPositionCache& pc, BodyArticulatedCache& ac,
   symmetricDowndate(P.C, gl, yl, ac.Pplus.C);
 }
 
-// The articulated-inertia step of one body, by its number of mobilities.
+// The articulated-inertia step of body b, by its number of mobilities: gathers
+// P from the children, then forms D^-1, G and P+.
 template <int N>
-void articulatedKernel(int nu, const BodyPositionCache& pc, BodyArticulatedCache& ac,
-                       bool formPplus) {
+SINEW_ALWAYS_INLINE void articulatedStep(const Body& body,
+                                         const std::vector<BodyPositionCache>& pc,
+                                         std::vector<BodyArticulatedCache>& ac, int b) {
   if constexpr (N == Eigen::Dynamic) {  // a function-based mobilizer: often one mobility
-    if (nu == 1) return articulatedKernel<1>(1, pc, ac, formPplus);
+    if (body.nu == 1) return articulatedStep<1>(body, pc, ac, b);
   }
+  ArticulatedInertia P;
+  gatherArticulatedInertia(body, pc, ac, b, P);
+  const bool formPplus = body.parent != kGround;
   if constexpr (N == 0) {
-    if (formPplus) ac.Pplus = ac.P;
+    if (formPplus) ac[b].Pplus = P;
   } else if constexpr (N == 1) {
-    articulatedKernelOne(pc, ac, formPplus);
+    articulatedKernelOne(pc[b], P, ac[b], formPplus);
   } else {
-    articulatedKernelMobile<N>(nu, pc, ac, formPplus);
+    articulatedKernelMobile<N>(body.nu, pc[b], P, ac[b], formPplus);
   }
 }
 
-// Inputs: the body's spatial inertia about Bo, its children's P+.
-// Output: P = M_Bo + sum over children of phi P+ phi^T (Featherstone 2008, Table 7.1).
-void gatherArticulatedInertia(const Body& body, const std::vector<BodyPositionCache>& pc,
-                              std::vector<BodyArticulatedCache>& ac, int b) {
-  ArticulatedInertia& P = ac[b].P;
-  P.assign(pc[b].M_Bo_G);
-  for (BodyIndex child : body.children) ac[child].Pplus.addShiftedTo(P, pc[child].p_PoBo_G);
-}
-
-// Inputs: the body's Coriolis acceleration a, gyroscopic force b, applied force F,
-// P, and the children's z+. Output: z = P a + b - F + sum over children of phi z+.
-SpatialVec gatherBiasForce(const Body& body, const std::vector<BodyPositionCache>& pc,
-                           const BodyVelocityCache& vc, const ArticulatedInertia& P,
-                           const SpatialVec& F, const std::vector<BodyAccelerationCache>& acc) {
-  const Vec3 aw = vc.coriolis_G.head<3>(), av = vc.coriolis_G.tail<3>();
-  Vec3 zw = vc.gyroscopic_G.head<3>() - F.head<3>();
-  Vec3 zv = vc.gyroscopic_G.tail<3>() - F.tail<3>();
-  zw += mulSymmetric(P.A, aw) + mul(P.B, av);
-  zv += mulTransposed(P.B, aw) + mulSymmetric(P.C, av);
+// Inputs: the body's gyroscopic force b, applied force F, the children's z+.
+// Output: w = b - F + sum over children of phi z+ (z without its P a term).
+SINEW_ALWAYS_INLINE SpatialVec gatherBiasForce(const Body& body,
+                                               const std::vector<BodyPositionCache>& pc,
+                                               const SpatialVec& gyroscopic, const SpatialVec& F,
+                                               const std::vector<BodyAccelerationCache>& acc) {
+  Vec3 ww = gyroscopic.head<3>() - F.head<3>();
+  Vec3 wv = gyroscopic.tail<3>() - F.tail<3>();
   for (BodyIndex child : body.children) {
     const SpatialVec& zc = acc[child].zPlus;
-    zw += zc.head<3>() + pc[child].p_PoBo_G.cross(zc.tail<3>());
-    zv += zc.tail<3>();
+    ww += zc.head<3>() + pc[child].p_PoBo_G.cross(zc.tail<3>());
+    wv += zc.tail<3>();
   }
-  return spatialVec(zw, zv);
+  return spatialVec(ww, wv);
 }
 
-// Inward step of the bias-force pass: eps = tau - H^T z, nu = D^-1 eps,
-// z+ = z + G eps (Featherstone 2008, Table 7.1). Writes nu into `nuOut`.
+// Inward step of the bias-force pass (see the top of the file): eps' = tau - H^T w,
+// nu' = D^-1 eps' into `nuOut` and, when the parent reads it, z+ = P+ a + w + G eps'.
 template <int N>
-void biasForceKernel(int nu, const BodyPositionCache& pc, const BodyArticulatedCache& ac,
-                     const double* tau, const SpatialVec& z, SpatialVec& zPlus, double* nuOut) {
+SINEW_ALWAYS_INLINE void biasForceKernel(int nu, const BodyPositionCache& pc,
+                                         const BodyArticulatedCache& ac, const double* tau,
+                                         const SpatialVec& coriolis, const SpatialVec& w,
+                                         bool formZplus, SpatialVec& zPlus, double* nuOut) {
   if constexpr (N == Eigen::Dynamic) {
-    if (nu == 1) return biasForceKernel<1>(1, pc, ac, tau, z, zPlus, nuOut);
+    if (nu == 1)
+      return biasForceKernel<1>(1, pc, ac, tau, coriolis, w, formZplus, zPlus, nuOut);
   }
   if constexpr (N == 0) {
-    zPlus = z;
+    if (formZplus) zPlus = ac.Pplus * coriolis + w;
   } else if constexpr (N == 1) {
-    const double eps = tau[0] - pc.H_GB.col(0).dot(z);
+    const double eps = tau[0] - pc.H_GB.col(0).dot(w);
     nuOut[0] = ac.DInv(0, 0) * eps;
-    zPlus = z + eps * ac.G.col(0);
+    if (formZplus) zPlus = ac.Pplus * coriolis + w + eps * ac.G.col(0);
   } else {
     const auto H = firstColumns<N>(pc.H_GB, nu);
     const Eigen::Map<const JointVector<N>> tauB(tau, nu);
-    const JointVector<N> eps = tauB - H.transpose() * z;
+    const JointVector<N> eps = tauB - H.transpose() * w;
     Eigen::Map<JointVector<N>>(nuOut, nu).noalias() = leadingBlock<N>(ac.DInv, nu) * eps;
-    zPlus = z;
+    if (!formZplus) return;
+    zPlus = ac.Pplus * coriolis + w;
     zPlus.noalias() += firstColumns<N>(ac.G, nu) * eps;
   }
 }
 
-// Outward step: udot = nu - G^T A+, A = A+ + H udot + a, with A+ = phi^T A_P.
+// Outward step: with Aa = phi^T A_P + a, udot = nu' - G^T Aa and A = Aa + H udot.
 template <int N>
-void accelerationKernel(int nu, const BodyPositionCache& pc, const BodyArticulatedCache& ac,
-                        const SpatialVec& A_parent, const SpatialVec& coriolis, double* udotB,
-                        SpatialVec& A) {
+SINEW_ALWAYS_INLINE void accelerationKernel(int nu, const BodyPositionCache& pc,
+                                            const BodyArticulatedCache& ac,
+                                            const SpatialVec& A_parent,
+                                            const SpatialVec& coriolis, double* udotB,
+                                            SpatialVec& A) {
   if constexpr (N == Eigen::Dynamic) {
     if (nu == 1) return accelerationKernel<1>(1, pc, ac, A_parent, coriolis, udotB, A);
   }
-  const Vec3 Aw = A_parent.head<3>();
-  const Vec3 Av = A_parent.tail<3>() + Aw.cross(pc.p_PoBo_G);
+  const Vec3 Aw = A_parent.head<3>() + coriolis.head<3>();
+  const Vec3 Av = A_parent.tail<3>() + A_parent.head<3>().cross(pc.p_PoBo_G) + coriolis.tail<3>();
   if constexpr (N == 1) {
     const auto g = ac.G.col(0);
-    udotB[0] -= g.head<3>().dot(Aw) + g.tail<3>().dot(Av);
+    const double udot = udotB[0] - (g.head<3>().dot(Aw) + g.tail<3>().dot(Av));
+    udotB[0] = udot;
     const auto h = pc.H_GB.col(0);
-    A.head<3>() = Aw + coriolis.head<3>() + udotB[0] * h.head<3>();
-    A.tail<3>() = Av + coriolis.tail<3>() + udotB[0] * h.tail<3>();
+    A.head<3>() = Aw + udot * h.head<3>();
+    A.tail<3>() = Av + udot * h.tail<3>();
   } else {
-    SpatialVec Aplus;
-    Aplus << Aw, Av;
-    Eigen::Map<JointVector<N>> udot(udotB, nu);
-    if constexpr (N != 0) udot.noalias() -= firstColumns<N>(ac.G, nu).transpose() * Aplus;
-    A = Aplus + coriolis;
-    if constexpr (N != 0) A.noalias() += firstColumns<N>(pc.H_GB, nu) * udot;
+    const SpatialVec Aa = spatialVec(Aw, Av);
+    A = Aa;
+    if constexpr (N != 0) {
+      Eigen::Map<JointVector<N>> udot(udotB, nu);
+      udot.noalias() -= firstColumns<N>(ac.G, nu).transpose() * Aa;
+      A.noalias() += firstColumns<N>(pc.H_GB, nu) * udot;
+    }
   }
 }
 
@@ -156,14 +174,10 @@ const ArticulatedInertiaCache& MultibodyTree::getArticulatedInertias(const State
   ArticulatedInertiaCache& cache = s.updCacheEntry(articulatedIndex_);
   if (s.isCacheEntryValid(articulatedIndex_)) return cache;
   const TreeCache& c = getCache(s);
-  auto& ac = cache.bodies;
-  for (int b = getNumBodies() - 1; b >= 1; --b) {
-    const Body& body = bodies_[b];
-    gatherArticulatedInertia(body, c.position, ac, b);
-    visitNu(body.mobilizer, [&](auto n) {
-      articulatedKernel<decltype(n)::value>(body.nu, c.position[b], ac[b], body.parent != kGround);
-    });
-  }
+  forEachBodyTipToBase([&](const auto& mob, int b) {
+    constexpr int N = std::decay_t<decltype(mob)>::kNu;
+    articulatedStep<N>(bodies_[b], c.position, cache.bodies, b);
+  });
   ++cache.evaluations;  // Ground's entry is not used and is not computed.
   s.markCacheEntryValid(articulatedIndex_);
   return cache;
@@ -171,8 +185,7 @@ const ArticulatedInertiaCache& MultibodyTree::getArticulatedInertias(const State
 
 // Forward dynamics. When the articulated inertias are not yet valid for this q,
 // they are computed in the bias-force loop (and the lazy entry marked valid).
-// The inward step forms P, D, G, P+ and z, z+ in one sweep over the bodies;
-// Ground's children form no P+, since nobody reads it.
+// Ground's children form no P+ or z+, since nobody reads them.
 void MultibodyTree::realizeAcceleration(const State& s, const Vector& mobilityForces,
                                         const std::vector<SpatialVec>& bodyForces_G,
                                         Vector& udot) const {
@@ -184,14 +197,13 @@ void MultibodyTree::realizeAcceleration(const State& s, const Vector& mobilityFo
   forEachBodyTipToBase([&](const auto& mob, int b) {
     constexpr int N = std::decay_t<decltype(mob)>::kNu;
     const Body& body = bodies_[b];
-    if (computeInertias) {
-      gatherArticulatedInertia(body, c.position, ac, b);
-      articulatedKernel<N>(body.nu, c.position[b], ac[b], body.parent != kGround);
-    }
-    const SpatialVec z = gatherBiasForce(body, c.position, c.velocity[b], ac[b].P,
-                                         bodyForces_G[b], c.acceleration);
-    biasForceKernel<N>(body.nu, c.position[b], ac[b], mobilityForces.data() + body.uStart, z,
-                       c.acceleration[b].zPlus, udot.data() + body.uStart);
+    if (computeInertias) articulatedStep<N>(body, c.position, ac, b);
+    const BodyVelocityCache& vc = c.velocity[b];
+    const SpatialVec w =
+        gatherBiasForce(body, c.position, vc.gyroscopic_G, bodyForces_G[b], c.acceleration);
+    biasForceKernel<N>(body.nu, c.position[b], ac[b], mobilityForces.data() + body.uStart,
+                       vc.coriolis_G, w, body.parent != kGround, c.acceleration[b].zPlus,
+                       udot.data() + body.uStart);
   });
   if (computeInertias) {
     ++cache.evaluations;
@@ -214,22 +226,24 @@ void MultibodyTree::calcMInvV(const State& s, const Vector& v, Vector& MInvV) co
   auto& z = c.scratchForces;
   auto& A = c.scratchMotions;
   for (auto& zb : z) zb.setZero();
+  const SpatialVec none = SpatialVec::Zero();  // no Coriolis terms: M^-1 v, not forward dynamics
   SpatialVec zPlus;
   for (int b = getNumBodies() - 1; b >= 1; --b) {
     const Body& body = bodies_[b];
+    const bool parentIsBody = body.parent != kGround;
     visitNu(body.mobilizer, [&](auto n) {
       biasForceKernel<decltype(n)::value>(body.nu, c.position[b], ac[b], v.data() + body.uStart,
-                                          z[b], zPlus, MInvV.data() + body.uStart);
+                                          none, z[b], parentIsBody, zPlus,
+                                          MInvV.data() + body.uStart);
     });
-    z[body.parent] += shiftForce(zPlus, c.position[b].p_PoBo_G);
+    if (parentIsBody) z[body.parent] += shiftForce(zPlus, c.position[b].p_PoBo_G);
   }
   A[0].setZero();
-  const SpatialVec noCoriolis = SpatialVec::Zero();
   for (int b = 1; b < getNumBodies(); ++b) {
     const Body& body = bodies_[b];
     visitNu(body.mobilizer, [&](auto n) {
       accelerationKernel<decltype(n)::value>(body.nu, c.position[b], ac[b], A[body.parent],
-                                             noCoriolis, MInvV.data() + body.uStart, A[b]);
+                                             none, MInvV.data() + body.uStart, A[b]);
     });
   }
 }

@@ -16,28 +16,28 @@ inline constexpr bool kHasConstantH =
     std::is_same_v<Mob, SliderMobilizer> || std::is_same_v<Mob, ScrewMobilizer> ||
     std::is_same_v<Mob, TranslationMobilizer>;
 
-// Inputs: the body's q, its parent's pose. Outputs: X_GB, the shift vectors,
-// H_GB (the mobility velocities about Bo in G) and the spatial inertia in G.
 // X_GM = X_GF X_FM(q), through the kind's fast path when it has one.
 template <class Mob>
-Transform calcX_GM(const Mob& mob, const Transform& X_GF, const double* q) {
-  if constexpr (requires { mob.calcX_GM(X_GF, q); })
-    return mob.calcX_GM(X_GF, q);
+Transform calcX_GM(const Mob& mob, const Rotation& R_GF, const Vec3& p_GF, const double* q) {
+  if constexpr (requires { mob.calcX_GM(R_GF, p_GF, q); })
+    return mob.calcX_GM(R_GF, p_GF, q);
   else
-    return X_GF * mob.calcX_FM(q);
+    return Transform(R_GF, p_GF) * mob.calcX_FM(q);
 }
 
-// H_FM re-expressed in G (still at Mo), through the kind's fast path when it has one.
+// H_FM re-expressed in G (still at Mo) into the first columns of H, through the
+// kind's fast path when it has one.
 template <class Mob>
-void calcH_FM_InG(const Mob& mob, const double* q, const Mat33& R_GF,
-                  JointMatrix<Mob::kNu>& H) {
+void calcH_FM_InG(const Mob& mob, const double* q, const Mat33& R_GF, Matrix6x6& H) {
   if constexpr (requires { mob.calcH_FM_InG(R_GF, H); }) {
     mob.calcH_FM_InG(R_GF, H);
   } else {
-    JointMatrix<Mob::kNu> H_FM(6, mob.nu());
+    constexpr int N = Mob::kNu;
+    JointMatrix<N> H_FM(6, mob.nu());
     mob.calcH_FM(q, H_FM);
-    H.template topRows<3>().noalias() = R_GF * H_FM.template topRows<3>();
-    H.template bottomRows<3>().noalias() = R_GF * H_FM.template bottomRows<3>();
+    auto H_G = firstColumns<N>(H, mob.nu());
+    H_G.template topRows<3>().noalias() = R_GF * H_FM.template topRows<3>();
+    H_G.template bottomRows<3>().noalias() = R_GF * H_FM.template bottomRows<3>();
   }
 }
 
@@ -53,50 +53,45 @@ inline constexpr bool kTurnsAboutMo =
 // The body's rotational inertia about Bo re-expressed in G, R_GB I_Bo_B R_GB^T:
 // 39 flops instead of 75 when I_Bo_B is diagonal (rods, boxes, bodies whose
 // mass center lies on a principal axis).
-void rotateInertiaToGround(const Body& body, const Mat33& R_GB, Mat33& I_Bo_G) {
+SINEW_ALWAYS_INLINE void rotateInertiaToGround(const Body& body, const Mat33& R_GB,
+                                               Mat33& I_Bo_G) {
   if (body.I_Bo_BIsDiagonal)
     rotateDiagonal(R_GB, body.I_Bo_B.moments(), I_Bo_G);
   else
     rotateSymmetric(R_GB, body.I_Bo_B.matrix(), I_Bo_G);
 }
 
-// Inputs: the body's q, its parent's pose. Outputs: X_GB, the shift vectors,
-// H_GB (the mobility velocities about Bo in G) and the spatial inertia in G.
-// X_GF = X_GP X_PF is composed only as far as X_PF needs (identity, a pure
-// translation, or general).
+// Inputs: the body's q, its parent's pose, R_GF and p_PoFo (frame F on the
+// parent, in G). Outputs: X_GB, the shift vectors, H_GB (the mobility
+// velocities about Bo in G), R_GF for the kinds whose H_FM varies, and the
+// spatial inertia in G.
 template <class Mob>
-void positionKernel(const Mob& mob, const Body& body, bool X_PFIsTranslation, const double* q,
-                    const BodyPositionCache& parent, BodyPositionCache& out) {
-  const double* qb = q + body.qStart;
-  const Transform& X_GP = parent.X_GB;
-  const Transform X_GF = body.X_PFIsIdentity ? X_GP
-                         : X_PFIsTranslation ? Transform(X_GP.R(), X_GP * body.X_PF.p())
-                                             : X_GP * body.X_PF;
-  out.R_GF = X_GF.R().matrix();
+SINEW_ALWAYS_INLINE void placeBody(const Mob& mob, const Body& body, const Rotation& R_GF,
+                                   const Vec3& p_PoFo_G, const double* qb,
+                                   const BodyPositionCache& parent, BodyPositionCache& out) {
+  const Vec3& p_GP = parent.X_GB.p();
+  const Vec3 p_GF = p_GP + p_PoFo_G;
   if (body.X_BMIsIdentity) {
-    out.X_GB = calcX_GM(mob, X_GF, qb);
-    out.p_PoBo_G = out.X_GB.p() - X_GP.p();
+    out.X_GB = calcX_GM(mob, R_GF, p_GF, qb);
+    out.p_PoBo_G = out.X_GB.p() - p_GP;
     out.p_PoMo_G = out.p_PoBo_G;
     out.p_MoBo_G.setZero();
   } else {
-    const Transform X_GM = calcX_GM(mob, X_GF, qb);
+    const Transform X_GM = calcX_GM(mob, R_GF, p_GF, qb);
     out.X_GB = X_GM * body.X_MB;
     out.p_MoBo_G = out.X_GB.p() - X_GM.p();
-    out.p_PoMo_G = X_GM.p() - X_GP.p();
-    out.p_PoBo_G = out.X_GB.p() - X_GP.p();
+    out.p_PoMo_G = X_GM.p() - p_GP;
+    out.p_PoBo_G = out.X_GB.p() - p_GP;
   }
+  if constexpr (!kHasConstantH<Mob>) out.R_GF = R_GF.matrix();
 
   constexpr int N = Mob::kNu;
   if constexpr (N != 0) {
-    const int nu = mob.nu();
-    auto H = firstColumns<N>(out.H_GB, nu);
-    JointMatrix<N> H_G(6, nu);
-    calcH_FM_InG(mob, qb, out.R_GF, H_G);
-    H = H_G;
+    calcH_FM_InG(mob, qb, R_GF.matrix(), out.H_GB);
     if (!body.X_BMIsIdentity)  // the linear parts move from Mo to Bo
-      for (int j = 0; j < nu; ++j) {
-        const Vec3 w_j = H.col(j).template head<3>();
-        H.col(j).template tail<3>() += w_j.cross(out.p_MoBo_G);
+      for (int j = 0; j < mob.nu(); ++j) {
+        const Vec3 w_j = out.H_GB.col(j).template head<3>();
+        out.H_GB.col(j).template tail<3>() += w_j.cross(out.p_MoBo_G);
       }
   }
 
@@ -106,23 +101,40 @@ void positionKernel(const Mob& mob, const Body& body, bool X_PFIsTranslation, co
   rotateInertiaToGround(body, R_GB, out.M_Bo_G.I_O);
 }
 
+// X_GF = X_GP X_PF is composed only as far as X_PF needs (identity, a pure
+// translation, or general); placeBody does the rest.
+template <class Mob>
+void positionKernel(const Mob& mob, const Body& body, bool X_PFIsTranslation, const double* q,
+                    const BodyPositionCache& parent, BodyPositionCache& out) {
+  const double* qb = q + body.qStart;
+  const Rotation& R_GP = parent.X_GB.R();
+  if (body.X_PFIsIdentity)
+    placeBody(mob, body, R_GP, Vec3::Zero(), qb, parent, out);
+  else if (X_PFIsTranslation)
+    placeBody(mob, body, R_GP, mul(R_GP.matrix(), body.X_PF.p()), qb, parent, out);
+  else
+    placeBody(mob, body, R_GP * body.X_PF.R(), mul(R_GP.matrix(), body.X_PF.p()), qb, parent,
+              out);
+}
+
 // Inputs: q, u, this body's position cache, the parent's velocity.
-// Outputs: V_GB, the mobilizer velocity, the Coriolis acceleration a_B (all of
-// A_GB that is neither parent acceleration nor H udot) and the gyroscopic
-// force b_B (Jain 2011, sec. 5.1; derivation in docs/ARCHITECTURE.md).
+// Outputs: V_GB, the Coriolis acceleration a_B (all of A_GB that is neither
+// parent acceleration nor H udot) and the gyroscopic force b_B (Jain 2011,
+// sec. 5.1; derivation in docs/ARCHITECTURE.md).
 template <class Mob>
 void velocityKernel(const Mob& mob, const Body& body, const double* q, const double* u,
                     const BodyPositionCache& pc, const BodyVelocityCache& parent,
                     BodyVelocityCache& out) {
   constexpr int N = Mob::kNu;
-  const int nu = mob.nu();
+  // Turning about Bo = Mo: H has no linear part, v_FM = 0 and p_PoMo = p_PoBo.
+  const bool turnsAboutBo = kTurnsAboutMo<Mob> && body.X_BMIsIdentity;
   Vec3 w_FM, v_rel;  // H u, at Bo
   if constexpr (N == 1) {
     w_FM = u[body.uStart] * pc.H_GB.col(0).head<3>();
-    v_rel = u[body.uStart] * pc.H_GB.col(0).tail<3>();
+    v_rel = turnsAboutBo ? Vec3::Zero() : Vec3(u[body.uStart] * pc.H_GB.col(0).tail<3>());
   } else {
-    const Eigen::Map<const JointVector<N>> ub(u + body.uStart, nu);
-    const SpatialVec V_rel = firstColumns<N>(pc.H_GB, nu) * ub;
+    const Eigen::Map<const JointVector<N>> ub(u + body.uStart, mob.nu());
+    const SpatialVec V_rel = firstColumns<N>(pc.H_GB, mob.nu()) * ub;
     w_FM = V_rel.head<3>();
     v_rel = V_rel.tail<3>();
   }
@@ -131,17 +143,13 @@ void velocityKernel(const Mob& mob, const Body& body, const double* q, const dou
   const Vec3 w_PxP = w_P.cross(pc.p_PoBo_G);
   out.V_GB.head<3>() = w_B;
   out.V_GB.tail<3>() = parent.V_GB.tail<3>() + w_PxP + v_rel;
-  out.V_FM_G.head<3>() = w_FM;
 
   Vec3 alphaBias = w_P.cross(w_FM);
   Vec3 linearBias;
-  if (kTurnsAboutMo<Mob> && body.X_BMIsIdentity) {
-    // v_FM = 0 and p_PoMo = p_PoBo: the linear bias is w_P x (w_P x p_PoBo).
-    out.V_FM_G.tail<3>().setZero();
+  if (turnsAboutBo) {  // the linear bias is w_P x (w_P x p_PoBo)
     linearBias = w_P.cross(w_PxP);
   } else {
     const Vec3 v_FM = body.X_BMIsIdentity ? v_rel : Vec3(v_rel - w_FM.cross(pc.p_MoBo_G));
-    out.V_FM_G.tail<3>() = v_FM;
     linearBias = w_P.cross(w_P.cross(pc.p_PoMo_G) + 2.0 * v_FM);
   }
   if constexpr (!kHasConstantH<Mob>) {

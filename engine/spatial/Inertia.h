@@ -91,9 +91,10 @@ struct ArticulatedInertia {
   /// *this = M, in place (the inward passes start every body from its own M).
   void assign(const SpatialInertia& M);
   SpatialMat toMatrix() const;
-  SpatialVec operator*(const SpatialVec& V) const {
+  /// P V, reading only the upper triangles of A and C.
+  SINEW_ALWAYS_INLINE SpatialVec operator*(const SpatialVec& V) const {
     const Vec3 w = V.head<3>(), v = V.tail<3>();
-    return spatialVec(A * w + B * v, B.transpose() * w + C * v);
+    return spatialVec(mulSymmetric(A, w) + mul(B, v), mulTransposed(B, w) + mulSymmetric(C, v));
   }
   /// phi(p) P phi(p)^T: the same articulated inertia taken about a point moved
   /// by -p, i.e. from child origin Bo to parent origin Po with p = p_PoBo.

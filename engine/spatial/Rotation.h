@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 
+#include "engine/spatial/SinCos.h"
 #include "engine/spatial/Spatial.h"
 
 namespace sinew {
@@ -62,7 +63,8 @@ class Rotation {
 
   /// R_AC = R_AB * R(Z, angle) in 12 multiplications (Pin and Screw mobilizers).
   Rotation postRotateAboutZ(double angle) const {
-    const double c = std::cos(angle), s = std::sin(angle);
+    const SinCos sc = sinCos(angle);
+    const double c = sc.cos, s = sc.sin;
     Mat33 m;
     m.col(0) = c * m_.col(0) + s * m_.col(1);
     m.col(1) = c * m_.col(1) - s * m_.col(0);

@@ -40,8 +40,9 @@ inline Eigen::VectorBlock<const SpatialVec, 3> angular(const SpatialVec& v) { re
 inline Eigen::VectorBlock<const SpatialVec, 3> linear(const SpatialVec& v) { return v.tail<3>(); }
 
 inline SpatialVec spatialVec(const Vec3& angularPart, const Vec3& linearPart) {
-  SpatialVec v;
-  v << angularPart, linearPart;
+  SpatialVec v;  // by halves: the comma initializer is often left out of line
+  v.head<3>() = angularPart;
+  v.tail<3>() = linearPart;
   return v;
 }
 

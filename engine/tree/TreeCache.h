@@ -11,7 +11,7 @@ namespace sinew {
 
 struct BodyPositionCache {
   Transform X_GB;
-  Mat33 R_GF = Mat33::Identity();    ///< orientation of the inboard frame F
+  Mat33 R_GF = Mat33::Identity();    ///< orientation of F (only kinds whose H_FM varies)
   Vec3 p_PoBo_G = Vec3::Zero();      ///< parent origin to body origin
   Vec3 p_PoMo_G = Vec3::Zero();      ///< parent origin to M's origin
   Vec3 p_MoBo_G = Vec3::Zero();      ///< M's origin to body origin
@@ -21,14 +21,14 @@ struct BodyPositionCache {
 
 struct BodyVelocityCache {
   SpatialVec V_GB = SpatialVec::Zero();
-  SpatialVec V_FM_G = SpatialVec::Zero();       ///< [w_FM; v_FMo] re-expressed in G
   SpatialVec coriolis_G = SpatialVec::Zero();   ///< a_B: acceleration remainder at udot = 0
   SpatialVec gyroscopic_G = SpatialVec::Zero(); ///< b_B: velocity-dependent inertial force
 };
 
 /// Articulated-body inertias: functions of q only, so cached lazily at Position.
+/// P itself (the subtree's articulated inertia at Bo) is not kept: the passes
+/// need only what it gives the parent and the mobilities.
 struct BodyArticulatedCache {
-  ArticulatedInertia P;       ///< articulated inertia of the subtree at Bo
   ArticulatedInertia Pplus;   ///< P as seen through the mobilizer (tau-bar P)
   Matrix6x6 G = Matrix6x6::Zero();     ///< P H D^-1 (first nu columns)
   Matrix6x6 DInv = Matrix6x6::Zero();  ///< (H^T P H)^-1 (leading nu x nu)

@@ -22,11 +22,12 @@ struct PinMobilizer : QDotEqualsU<1> {
   SpatialVec calcHDotU_FM(const double*, const double*) const { return SpatialVec::Zero(); }
 
   // Fast paths used by the position pass (same results as the general ones).
-  Transform calcX_GM(const Transform& X_GF, const double* q) const {
-    return Transform(X_GF.R().postRotateAboutZ(q[0]), X_GF.p());
+  Transform calcX_GM(const Rotation& R_GF, const Vec3& p_GF, const double* q) const {
+    return Transform(R_GF.postRotateAboutZ(q[0]), p_GF);
   }
-  void calcH_FM_InG(const Mat33& R_GF, JointMatrix<1>& H) const {
-    H << R_GF.col(2), Vec3::Zero();
+  void calcH_FM_InG(const Mat33& R_GF, Matrix6x6& H_G) const {
+    H_G.col(0).head<3>() = R_GF.col(2);
+    H_G.col(0).tail<3>().setZero();
   }
 };
 

@@ -18,11 +18,12 @@ struct SliderMobilizer : QDotEqualsU<1> {
   SpatialVec calcHDotU_FM(const double*, const double*) const { return SpatialVec::Zero(); }
 
   // Fast paths used by the position pass (same results as the general ones).
-  Transform calcX_GM(const Transform& X_GF, const double* q) const {
-    return Transform(X_GF.R(), X_GF.p() + q[0] * X_GF.R().matrix().col(0));
+  Transform calcX_GM(const Rotation& R_GF, const Vec3& p_GF, const double* q) const {
+    return Transform(R_GF, p_GF + q[0] * R_GF.matrix().col(0));
   }
-  void calcH_FM_InG(const Mat33& R_GF, JointMatrix<1>& H) const {
-    H << Vec3::Zero(), R_GF.col(0);
+  void calcH_FM_InG(const Mat33& R_GF, Matrix6x6& H_G) const {
+    H_G.col(0).head<3>().setZero();
+    H_G.col(0).tail<3>() = R_GF.col(0);
   }
 };
 

@@ -1,0 +1,46 @@
+#pragma once
+// sin and cos of one angle together, for the rotations the mobilizers form from
+// q on every position pass (about half the cost of the library's sincos).
+// The angle is reduced to r in [-pi/4, pi/4] with pi/2 split in three parts
+// (Cody and Waite 1980): the first two carry 33 bits, so k * part is exact for
+// |k| < 2^20. sin r and cos r are their Taylor series through r^15 and r^16,
+// whose first omitted terms (pi/4)^17 / 17! and (pi/4)^18 / 18! are below
+// 5e-17. Angles beyond 1e5 rad, and non-finite ones, go to std::sin/std::cos.
+#include <cmath>
+
+namespace sinew {
+
+struct SinCos {
+  double sin = 0, cos = 1;
+};
+
+inline SinCos sinCos(double angle) {
+  constexpr double kLimit = 1e5;
+  if (!(std::abs(angle) <= kLimit)) return {std::sin(angle), std::cos(angle)};
+  constexpr double kTwoOverPi = 0.63661977236758134308;
+  constexpr double kHalfPi1 = 1.5707963267341256;      // pi/2 = kHalfPi1 + kHalfPi2 + kHalfPi3
+  constexpr double kHalfPi2 = 6.077100506303966e-11;
+  constexpr double kHalfPi3 = 2.0222662487959506e-21;
+  const long k = static_cast<long>(angle * kTwoOverPi + std::copysign(0.5, angle));
+  const double kd = static_cast<double>(k);
+  const double r = ((angle - kd * kHalfPi1) - kd * kHalfPi2) - kd * kHalfPi3;
+  const double r2 = r * r;
+  // Horner in r^2 with the coefficients (-1)^n / (2n+1)! and (-1)^n / (2n)!.
+  const double s =
+      r + r * r2 *
+              (-1.0 / 6 + r2 * (1.0 / 120 + r2 * (-1.0 / 5040 + r2 * (1.0 / 362880 +
+              r2 * (-1.0 / 39916800 + r2 * (1.0 / 6227020800 + r2 * (-1.0 / 1307674368000)))))));
+  const double c =
+      1.0 + r2 * (-0.5 + r2 * (1.0 / 24 + r2 * (-1.0 / 720 + r2 * (1.0 / 40320 +
+              r2 * (-1.0 / 3628800 + r2 * (1.0 / 479001600 + r2 * (-1.0 / 87178291200 +
+              r2 * (1.0 / 20922789888000))))))));
+  // angle = k pi/2 + r: rotate (cos r, sin r) by the quadrant k mod 4.
+  switch (k & 3) {
+    case 0: return {s, c};
+    case 1: return {c, -s};
+    case 2: return {-s, -c};
+    default: return {-c, s};
+  }
+}
+
+}  // namespace sinew

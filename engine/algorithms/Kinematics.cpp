@@ -117,6 +117,28 @@ void positionKernel(const Mob& mob, const Body& body, bool X_PFIsTranslation, co
               out);
 }
 
+// The gyroscopic force b_B = [w x I_Bo w; m w x (w x c)] of a body turning at w.
+SINEW_ALWAYS_INLINE void setGyroscopicForce(const SpatialInertia& M, const Vec3& w_B,
+                                            BodyVelocityCache& out) {
+  out.gyroscopic_G.head<3>() = w_B.cross(mulSymmetric(M.I_O, w_B));
+  out.gyroscopic_G.tail<3>() = M.mass * w_B.cross(w_B.cross(M.c));
+}
+
+// A Pin turning about Bo (X_BM identity): H = [h; 0], so V_GB = [w_P + h u;
+// v_P + w_P x p_PoBo] and a_B = [w_P x h u; w_P x (w_P x p_PoBo)].
+void pinVelocityKernel(const Body& body, const double* u, const BodyPositionCache& pc,
+                       const BodyVelocityCache& parent, BodyVelocityCache& out) {
+  const Vec3 w_FM = u[body.uStart] * pc.H_GB.col(0).head<3>();
+  const Vec3 w_P = parent.V_GB.head<3>();
+  const Vec3 w_B = w_P + w_FM;
+  const Vec3 w_PxP = w_P.cross(pc.p_PoBo_G);
+  out.V_GB.head<3>() = w_B;
+  out.V_GB.tail<3>() = parent.V_GB.tail<3>() + w_PxP;
+  out.coriolis_G.head<3>() = w_P.cross(w_FM);
+  out.coriolis_G.tail<3>() = w_P.cross(w_PxP);
+  setGyroscopicForce(pc.M_Bo_G, w_B, out);
+}
+
 // Inputs: q, u, this body's position cache, the parent's velocity.
 // Outputs: V_GB, the Coriolis acceleration a_B (all of A_GB that is neither
 // parent acceleration nor H udot) and the gyroscopic force b_B (Jain 2011,
@@ -125,6 +147,9 @@ template <class Mob>
 void velocityKernel(const Mob& mob, const Body& body, const double* q, const double* u,
                     const BodyPositionCache& pc, const BodyVelocityCache& parent,
                     BodyVelocityCache& out) {
+  if constexpr (std::is_same_v<Mob, PinMobilizer>) {
+    if (body.X_BMIsIdentity) return pinVelocityKernel(body, u, pc, parent, out);
+  }
   constexpr int N = Mob::kNu;
   // Turning about Bo = Mo: H has no linear part, v_FM = 0 and p_PoMo = p_PoBo.
   const bool turnsAboutBo = kTurnsAboutMo<Mob> && body.X_BMIsIdentity;
@@ -162,9 +187,7 @@ void velocityKernel(const Mob& mob, const Body& body, const double* q, const dou
   out.coriolis_G.head<3>() = alphaBias;
   out.coriolis_G.tail<3>() = linearBias;
 
-  const SpatialInertia& M = pc.M_Bo_G;
-  out.gyroscopic_G.head<3>() = w_B.cross(mulSymmetric(M.I_O, w_B));
-  out.gyroscopic_G.tail<3>() = M.mass * w_B.cross(w_B.cross(M.c));
+  setGyroscopicForce(pc.M_Bo_G, w_B, out);
 }
 
 }  // namespace

@@ -16,6 +16,14 @@
 namespace sinew {
 namespace {
 
+// A Pin whose axis passes through Bo (X_BM identity): H = [h; 0], so the
+// one-mobility kernels skip the linear part. The operators that visit by the
+// number of mobilities only (calcMInvV) pass false and compute the zeros.
+template <class Mob>
+bool hasAxisAtBo(const Mob&, const Body& body) {
+  return std::is_same_v<Mob, PinMobilizer> && body.X_BMIsIdentity;
+}
+
 // Inputs: the body's spatial inertia about Bo, its children's P+.
 // Output: P = M_Bo + sum over children of phi P+ phi^T (Featherstone 2008, Table 7.1).
 SINEW_ALWAYS_INLINE void gatherArticulatedInertia(const Body& body,
@@ -51,17 +59,20 @@ void articulatedKernelMobile(int nu, const BodyPositionCache& pc, const Articula
 
 // The same for one mobility (Pin, Slider, Screw): y = P h, D = h^T y, G = y / D,
 // and P+ = P - y y^T / D, a symmetric rank-1 downdate (Featherstone 2008, Table 7.1).
-// A Pin whose axis passes through Bo has no linear part, which halves y = P h.
+// A Pin whose axis passes through Bo (axisAtBo) has no linear part, which halves y = P h.
 SINEW_ALWAYS_INLINE void articulatedKernelOne(const BodyPositionCache& pc,
                                               const ArticulatedInertia& P,
-                                              BodyArticulatedCache& ac, bool formPplus) {
+                                              BodyArticulatedCache& ac, bool formPplus,
+                                              bool axisAtBo) {
   const Vec3 ha = pc.H_GB.col(0).head<3>(), hl = pc.H_GB.col(0).tail<3>();
   Vec3 ya = mulSymmetric(P.A, ha), yl = mulTransposed(P.B, ha);
-  if (!hl.isZero(0.0)) {
+  double D = ha.dot(ya);
+  if (!axisAtBo) {
     ya += mul(P.B, hl);
     yl += mulSymmetric(P.C, hl);
+    D = ha.dot(ya) + hl.dot(yl);
   }
-  const double DInv = 1.0 / (ha.dot(ya) + hl.dot(yl));
+  const double DInv = 1.0 / D;
   const Vec3 ga = DInv * ya, gl = DInv * yl;
   ac.DInv(0, 0) = DInv;
   ac.G.col(0).head<3>() = ga;
@@ -77,9 +88,10 @@ SINEW_ALWAYS_INLINE void articulatedKernelOne(const BodyPositionCache& pc,
 template <int N>
 SINEW_ALWAYS_INLINE void articulatedStep(const Body& body,
                                          const std::vector<BodyPositionCache>& pc,
-                                         std::vector<BodyArticulatedCache>& ac, int b) {
+                                         std::vector<BodyArticulatedCache>& ac, int b,
+                                         bool axisAtBo) {
   if constexpr (N == Eigen::Dynamic) {  // a function-based mobilizer: often one mobility
-    if (body.nu == 1) return articulatedStep<1>(body, pc, ac, b);
+    if (body.nu == 1) return articulatedStep<1>(body, pc, ac, b, false);
   }
   ArticulatedInertia P;
   gatherArticulatedInertia(body, pc, ac, b, P);
@@ -87,7 +99,7 @@ SINEW_ALWAYS_INLINE void articulatedStep(const Body& body,
   if constexpr (N == 0) {
     if (formPplus) ac[b].Pplus = P;
   } else if constexpr (N == 1) {
-    articulatedKernelOne(pc[b], P, ac[b], formPplus);
+    articulatedKernelOne(pc[b], P, ac[b], formPplus, axisAtBo);
   } else {
     articulatedKernelMobile<N>(body.nu, pc[b], P, ac[b], formPplus);
   }
@@ -115,15 +127,18 @@ template <int N>
 SINEW_ALWAYS_INLINE void biasForceKernel(int nu, const BodyPositionCache& pc,
                                          const BodyArticulatedCache& ac, const double* tau,
                                          const SpatialVec& coriolis, const SpatialVec& w,
-                                         bool formZplus, SpatialVec& zPlus, double* nuOut) {
+                                         bool axisAtBo, bool formZplus, SpatialVec& zPlus,
+                                         double* nuOut) {
   if constexpr (N == Eigen::Dynamic) {
     if (nu == 1)
-      return biasForceKernel<1>(1, pc, ac, tau, coriolis, w, formZplus, zPlus, nuOut);
+      return biasForceKernel<1>(1, pc, ac, tau, coriolis, w, false, formZplus, zPlus, nuOut);
   }
   if constexpr (N == 0) {
     if (formZplus) zPlus = ac.Pplus * coriolis + w;
   } else if constexpr (N == 1) {
-    const double eps = tau[0] - pc.H_GB.col(0).dot(w);
+    const auto h = pc.H_GB.col(0);
+    const double hw = axisAtBo ? h.head<3>().dot(w.head<3>()) : h.dot(w);
+    const double eps = tau[0] - hw;
     nuOut[0] = ac.DInv(0, 0) * eps;
     if (formZplus) zPlus = ac.Pplus * coriolis + w + eps * ac.G.col(0);
   } else {
@@ -142,10 +157,10 @@ template <int N>
 SINEW_ALWAYS_INLINE void accelerationKernel(int nu, const BodyPositionCache& pc,
                                             const BodyArticulatedCache& ac,
                                             const SpatialVec& A_parent,
-                                            const SpatialVec& coriolis, double* udotB,
-                                            SpatialVec& A) {
+                                            const SpatialVec& coriolis, bool axisAtBo,
+                                            double* udotB, SpatialVec& A) {
   if constexpr (N == Eigen::Dynamic) {
-    if (nu == 1) return accelerationKernel<1>(1, pc, ac, A_parent, coriolis, udotB, A);
+    if (nu == 1) return accelerationKernel<1>(1, pc, ac, A_parent, coriolis, false, udotB, A);
   }
   const Vec3 Aw = A_parent.head<3>() + coriolis.head<3>();
   const Vec3 Av = A_parent.tail<3>() + A_parent.head<3>().cross(pc.p_PoBo_G) + coriolis.tail<3>();
@@ -155,7 +170,7 @@ SINEW_ALWAYS_INLINE void accelerationKernel(int nu, const BodyPositionCache& pc,
     udotB[0] = udot;
     const auto h = pc.H_GB.col(0);
     A.head<3>() = Aw + udot * h.head<3>();
-    A.tail<3>() = Av + udot * h.tail<3>();
+    A.tail<3>() = axisAtBo ? Av : Vec3(Av + udot * h.tail<3>());
   } else {
     const SpatialVec Aa = spatialVec(Aw, Av);
     A = Aa;
@@ -176,7 +191,7 @@ const ArticulatedInertiaCache& MultibodyTree::getArticulatedInertias(const State
   const TreeCache& c = getCache(s);
   forEachBodyTipToBase([&](const auto& mob, int b) {
     constexpr int N = std::decay_t<decltype(mob)>::kNu;
-    articulatedStep<N>(bodies_[b], c.position, cache.bodies, b);
+    articulatedStep<N>(bodies_[b], c.position, cache.bodies, b, hasAxisAtBo(mob, bodies_[b]));
   });
   ++cache.evaluations;  // Ground's entry is not used and is not computed.
   s.markCacheEntryValid(articulatedIndex_);
@@ -197,12 +212,13 @@ void MultibodyTree::realizeAcceleration(const State& s, const Vector& mobilityFo
   forEachBodyTipToBase([&](const auto& mob, int b) {
     constexpr int N = std::decay_t<decltype(mob)>::kNu;
     const Body& body = bodies_[b];
-    if (computeInertias) articulatedStep<N>(body, c.position, ac, b);
+    const bool axisAtBo = hasAxisAtBo(mob, body);
+    if (computeInertias) articulatedStep<N>(body, c.position, ac, b, axisAtBo);
     const BodyVelocityCache& vc = c.velocity[b];
     const SpatialVec w =
         gatherBiasForce(body, c.position, vc.gyroscopic_G, bodyForces_G[b], c.acceleration);
     biasForceKernel<N>(body.nu, c.position[b], ac[b], mobilityForces.data() + body.uStart,
-                       vc.coriolis_G, w, body.parent != kGround, c.acceleration[b].zPlus,
+                       vc.coriolis_G, w, axisAtBo, body.parent != kGround, c.acceleration[b].zPlus,
                        udot.data() + body.uStart);
   });
   if (computeInertias) {
@@ -214,8 +230,8 @@ void MultibodyTree::realizeAcceleration(const State& s, const Vector& mobilityFo
     constexpr int N = std::decay_t<decltype(mob)>::kNu;
     const Body& body = bodies_[b];
     accelerationKernel<N>(body.nu, c.position[b], ac[b], c.acceleration[body.parent].A_GB,
-                          c.velocity[b].coriolis_G, udot.data() + body.uStart,
-                          c.acceleration[b].A_GB);
+                          c.velocity[b].coriolis_G, hasAxisAtBo(mob, body),
+                          udot.data() + body.uStart, c.acceleration[b].A_GB);
   });
 }
 
@@ -233,7 +249,7 @@ void MultibodyTree::calcMInvV(const State& s, const Vector& v, Vector& MInvV) co
     const bool parentIsBody = body.parent != kGround;
     visitNu(body.mobilizer, [&](auto n) {
       biasForceKernel<decltype(n)::value>(body.nu, c.position[b], ac[b], v.data() + body.uStart,
-                                          none, z[b], parentIsBody, zPlus,
+                                          none, z[b], false, parentIsBody, zPlus,
                                           MInvV.data() + body.uStart);
     });
     if (parentIsBody) z[body.parent] += shiftForce(zPlus, c.position[b].p_PoBo_G);
@@ -243,7 +259,7 @@ void MultibodyTree::calcMInvV(const State& s, const Vector& v, Vector& MInvV) co
     const Body& body = bodies_[b];
     visitNu(body.mobilizer, [&](auto n) {
       accelerationKernel<decltype(n)::value>(body.nu, c.position[b], ac[b], A[body.parent],
-                                             none, MInvV.data() + body.uStart, A[b]);
+                                             none, false, MInvV.data() + body.uStart, A[b]);
     });
   }
 }

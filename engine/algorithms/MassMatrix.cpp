@@ -33,8 +33,11 @@ void MultibodyTree::calcM(const State& s, Matrix& M) const {
     for (int j = 0; j < body.nu; ++j) F.col(j) = composite[b] * SpatialVec(H_b.col(j));
     M.block(body.uStart, body.uStart, body.nu, body.nu) = H_b.transpose() * F;
     for (BodyIndex child = BodyIndex(b); bodies_[child].parent != kGround;) {
-      for (int j = 0; j < body.nu; ++j)
-        F.col(j) = shiftForce(SpatialVec(F.col(j)), c.position[child].p_PoBo_G);
+      const Vec3& p = c.position[child].p_PoBo_G;  // F_P = phi(p) F, in place
+      for (int j = 0; j < body.nu; ++j) {
+        const Vec3 f = F.col(j).tail<3>();
+        F.col(j).head<3>() += p.cross(f);
+      }
       child = bodies_[child].parent;
       const Body& ancestor = bodies_[child];
       if (ancestor.nu == 0) continue;

@@ -200,7 +200,8 @@ const ArticulatedInertiaCache& MultibodyTree::getArticulatedInertias(const State
 
 // Forward dynamics. When the articulated inertias are not yet valid for this q,
 // they are computed in the bias-force loop (and the lazy entry marked valid).
-// Ground's children form no P+ or z+, since nobody reads them.
+// Ground's children form no P+ or z+, since nobody reads them, and Ground's
+// A_GB keeps the zero the cache was made with.
 void MultibodyTree::realizeAcceleration(const State& s, const Vector& mobilityForces,
                                         const std::vector<SpatialVec>& bodyForces_G,
                                         Vector& udot) const {
@@ -225,7 +226,6 @@ void MultibodyTree::realizeAcceleration(const State& s, const Vector& mobilityFo
     ++cache.evaluations;
     s.markCacheEntryValid(articulatedIndex_);
   }
-  c.acceleration[0].A_GB.setZero();
   forEachBodyBaseToTip([&](const auto& mob, int b) {
     constexpr int N = std::decay_t<decltype(mob)>::kNu;
     const Body& body = bodies_[b];

@@ -196,7 +196,8 @@ void MultibodyTree::realizePosition(const State& s) const {
   requireFinalized("MultibodyTree::realizePosition");
   TreeCache& c = updCache(s);
   const double* q = s.getQ().data();
-  c.position[0] = BodyPositionCache{};
+  // Ground's entries (body 0) keep the values the cache was made with (identity
+  // pose, no velocity) and no pass writes them.
   forEachBodyBaseToTip([&](const auto& mob, int b) {
     const Body& body = bodies_[b];
     positionKernel(mob, body, X_PFIsTranslation_[b], q, c.position[body.parent], c.position[b]);
@@ -207,7 +208,6 @@ void MultibodyTree::realizeVelocity(const State& s) const {
   TreeCache& c = updCache(s);
   const double* q = s.getQ().data();
   const double* u = s.getU().data();
-  c.velocity[0] = BodyVelocityCache{};
   forEachBodyBaseToTip([&](const auto& mob, int b) {
     const Body& body = bodies_[b];
     velocityKernel(mob, body, q, u, c.position[b], c.velocity[body.parent], c.velocity[b]);

@@ -102,9 +102,10 @@ SINEW_ALWAYS_INLINE void placeBody(const Mob& mob, const Body& body, const Rotat
 }
 
 // X_GF = X_GP X_PF is composed only as far as X_PF needs (identity, a pure
-// translation, or general); placeBody does the rest.
+// translation, or general); placeBody does the rest. Flattened, so that the
+// kind's X_GM comes back in registers, not through memory.
 template <class Mob>
-void positionKernel(const Mob& mob, const Body& body, bool X_PFIsTranslation, const double* q,
+[[gnu::flatten]] void positionKernel(const Mob& mob, const Body& body, bool X_PFIsTranslation, const double* q,
                     const BodyPositionCache& parent, BodyPositionCache& out) {
   const double* qb = q + body.qStart;
   const Rotation& R_GP = parent.X_GB.R();

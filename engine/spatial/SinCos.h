@@ -34,13 +34,11 @@ inline SinCos sinCos(double angle) {
       1.0 + r2 * (-0.5 + r2 * (1.0 / 24 + r2 * (-1.0 / 720 + r2 * (1.0 / 40320 +
               r2 * (-1.0 / 3628800 + r2 * (1.0 / 479001600 + r2 * (-1.0 / 87178291200 +
               r2 * (1.0 / 20922789888000))))))));
-  // angle = k pi/2 + r: rotate (cos r, sin r) by the quadrant k mod 4.
-  switch (k & 3) {
-    case 0: return {s, c};
-    case 1: return {c, -s};
-    case 2: return {-s, -c};
-    default: return {-c, s};
-  }
+  // angle = k pi/2 + r: the quadrant k mod 4 swaps and negates (sin r, cos r),
+  // chosen by indexing rather than branching (k varies unpredictably with q).
+  const double sinCosR[2] = {s, c};
+  const auto sign = [](long j) { return 1.0 - static_cast<double>(j & 2); };
+  return {sign(k) * sinCosR[k & 1], sign(k + 1) * sinCosR[(k + 1) & 1]};
 }
 
 }  // namespace sinew

@@ -27,9 +27,11 @@ ContactMesh::ContactMesh(BodyIndex body, const Transform& X_BM,
   }
 }
 
-BodyIndex ContactGeometryEntry::body() const {
+BodyIndex bodyOf(const ContactShape& shape) {
   return std::visit([](const auto& g) { return g.getBody(); }, shape);
 }
+
+BodyIndex ContactGeometryEntry::body() const { return bodyOf(shape); }
 
 const Transform& ContactGeometryEntry::X_BG() const {
   return std::visit([](const auto& g) -> const Transform& { return g.getTransform(); }, shape);

@@ -104,10 +104,15 @@ struct ContactPairReport {
 void requireValidMaterial(const std::string& element, const std::string& geometry,
                           const ContactMaterial& material);
 
+/// Any of the three geometries.
+using ContactShape = std::variant<ContactHalfSpace, ContactSphere, ContactMesh>;
+/// The body a geometry is attached to.
+BodyIndex bodyOf(const ContactShape& shape);
+
 /// A geometry of a contact force element with its material (both elements keep
 /// their geometries this way).
 struct ContactGeometryEntry {
-  std::variant<ContactHalfSpace, ContactSphere, ContactMesh> shape;
+  ContactShape shape;
   ContactMaterial material;
   BodyIndex body() const;
   const Transform& X_BG() const;  ///< the geometry's frame on its body

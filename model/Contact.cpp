@@ -8,22 +8,13 @@
 #include "contact/ContactTriangleMesh.h"
 #include "contact/ElasticFoundationForce.h"
 #include "contact/HuntCrossleyForce.h"
-#include "model/Geometry.h"
+#include "model/ForceRecords.h"
 #include "model/Model.h"
 
 namespace sinew::model {
-namespace {
 
-std::string lastPathSegment(const std::string& path) {
-  const auto slash = path.find_last_of('/');
-  return slash == std::string::npos ? path : path.substr(slash + 1);
-}
-
-void appendVec3(std::vector<double>& values, const Vec3& v) {
-  values.insert(values.end(), v.data(), v.data() + 3);
-}
-
-}  // namespace
+using records::appendVec3;
+using records::appendXYZ;
 
 // ContactGeometry ------------------------------------------------------------------------------
 ContactGeometry::ContactGeometry(std::string name, std::string framePath, const Vec3& location,
@@ -44,7 +35,7 @@ Transform ContactGeometry::calcTransformInFrame() const {
   return Transform(Rotation::bodyFixedXYZ(getOrientation()), getLocation());
 }
 
-std::string ContactGeometry::getFrameName() const { return lastPathSegment(getFramePath()); }
+std::string ContactGeometry::getFrameName() const { return records::frameName(getFramePath()); }
 
 void ContactGeometry::validate() const {
   if (getFramePath().empty()) failProperty("socket_frame", "no frame given");
@@ -110,7 +101,7 @@ std::filesystem::path ContactMesh::resolveFilename() const {
 }
 
 const std::shared_ptr<const ContactTriangleMesh>& ContactMesh::loadMesh() const {
-  if (meshGiven_) return mesh_;
+  if (hasGivenMesh()) return mesh_;
   if (getFilename().empty()) failProperty("filename", "no mesh file given");
   const std::filesystem::path file = resolveFilename();
   if (mesh_ && file == meshFile_) return mesh_;
@@ -133,12 +124,11 @@ void ContactMesh::setMesh(std::shared_ptr<const ContactTriangleMesh> mesh) {
   if (!mesh) fail("setMesh: null mesh");
   mesh_ = std::move(mesh);
   meshFile_.clear();
-  meshGiven_ = true;
 }
 
 void ContactMesh::validate() const {
   ContactGeometry::validate();
-  if (!meshGiven_ && getFilename().empty()) failProperty("filename", "no mesh file given");
+  if (!hasGivenMesh() && getFilename().empty()) failProperty("filename", "no mesh file given");
 }
 
 ContactGeometry::EngineShape ContactMesh::createEngineShape(const BuildContext& context) const {
@@ -260,8 +250,7 @@ void ContactForce::recordReportedBodies(const std::vector<ResolvedGeometry>& geo
   Reported r;
   r.built = true;
   for (const ResolvedGeometry& g : geometries)
-    r.bodies.push_back({g.geometry->getFrameName(),
-                        std::visit([](const auto& shape) { return shape.getBody(); }, g.shape)});
+    r.bodies.push_back({g.geometry->getFrameName(), sinew::bodyOf(g.shape)});
   reported_.value = std::move(r);
 }
 
@@ -269,7 +258,7 @@ std::vector<std::string> ContactForce::getRecordLabels() const {
   std::vector<std::string> labels;
   for (const ReportedBody& b : reportedBodies("getRecordLabels"))
     for (const char* quantity : {".force.", ".torque."})
-      for (const char* axis : {"X", "Y", "Z"}) labels.push_back(getName() + "." + b.frameName + quantity + axis);
+      appendXYZ(labels, getName() + "." + b.frameName + quantity);
   return labels;
 }
 
@@ -289,7 +278,7 @@ void ContactForce::getRecordValues(const State& s, std::vector<double>& values) 
 std::vector<std::string> ContactForce::getContactPointLabels() const {
   std::vector<std::string> labels;
   for (const ReportedBody& b : reportedBodies("getContactPointLabels"))
-    for (const char* axis : {"X", "Y", "Z"}) labels.push_back(getName() + "." + b.frameName + ".point." + axis);
+    appendXYZ(labels, getName() + "." + b.frameName + ".point.");
   return labels;
 }
 

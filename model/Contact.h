@@ -59,7 +59,7 @@ class ContactGeometry : public Component {
 
   /// The engine geometry on its body (Model::initSystem(); throws naming this
   /// component for a frame that does not resolve or a mesh that cannot be read).
-  using EngineShape = std::variant<sinew::ContactHalfSpace, sinew::ContactSphere, sinew::ContactMesh>;
+  using EngineShape = sinew::ContactShape;
   virtual EngineShape createEngineShape(const BuildContext& context) const = 0;
 
  protected:
@@ -116,10 +116,12 @@ class ContactMesh final : public ComponentBase<ContactMesh, ContactGeometry> {
   EngineShape createEngineShape(const BuildContext& context) const override;
 
  private:
+  /// setMesh() gave the mesh: it has no file.
+  bool hasGivenMesh() const { return mesh_ && meshFile_.empty(); }
   int filename_;
   std::filesystem::path directory_;
-  bool meshGiven_ = false;
-  // The mesh read last and the file it came from (immutable, shared by copies).
+  // The mesh read last and the file it came from, or the mesh given and no file
+  // (immutable, shared by copies).
   mutable std::shared_ptr<const ContactTriangleMesh> mesh_;
   mutable std::filesystem::path meshFile_;
 };

@@ -7,6 +7,7 @@
 #include "engine/math/GCVSpline.h"
 #include "engine/math/PiecewiseLinearFunction.h"
 #include "model/ForceElements.h"
+#include "model/ForceRecords.h"
 #include "model/Frames.h"
 #include "model/Model.h"
 
@@ -29,21 +30,9 @@ void requireSocket(const Component& c, int property, const char* what = "no fram
   if (c.getProperty(property).getString().empty()) c.failProperty(c.getProperty(property).getName(), what);
 }
 
-/// The last segment of a socket path: "/bodyset/b" -> "b" (OpenSim labels use frame names).
-std::string frameName(const std::string& path) {
-  const auto slash = path.find_last_of('/');
-  return slash == std::string::npos ? path : path.substr(slash + 1);
-}
-
-/// Labels <prefix><axis> for axis X, Y, Z (or the given three suffixes).
-void appendXYZ(std::vector<std::string>& labels, const std::string& prefix,
-               const char* const (&axes)[3] = {"X", "Y", "Z"}) {
-  for (const char* axis : axes) labels.push_back(prefix + axis);
-}
-
-void appendVec3(std::vector<double>& values, const Vec3& v) {
-  values.insert(values.end(), v.data(), v.data() + 3);
-}
+using records::appendVec3;
+using records::appendXYZ;
+using records::frameName;
 
 }  // namespace
 

@@ -1,11 +1,8 @@
 #include "io/StorageWriter.h"
 
-#include <cerrno>
 #include <charconv>
 #include <cstdio>
-#include <cstring>
 #include <limits>
-#include <memory>
 #include <stdexcept>
 #include <string_view>
 
@@ -61,27 +58,7 @@ std::string formatStorage(const Storage& storage) {
 }
 
 void writeStorage(const Storage& storage, const std::filesystem::path& path, WriteMode mode) {
-  const std::string text = formatStorage(storage);
-  // "x" (C11, glibc) fails if the file exists, so the refusal has no race.
-  const char* fopenMode = mode == WriteMode::Overwrite ? "wb" : "wbx";
-  struct Closer {
-    void operator()(std::FILE* f) const { std::fclose(f); }
-  };
-  std::unique_ptr<std::FILE, Closer> file(std::fopen(path.c_str(), fopenMode));
-  if (!file) {
-    const int err = errno;
-    if (mode == WriteMode::RefuseExisting && (err == EEXIST || std::filesystem::exists(path)))
-      throw std::runtime_error(path.string() +
-                               ": the file already exists and was not overwritten; choose "
-                               "another path or pass WriteMode::Overwrite to replace it");
-    throw std::runtime_error(path.string() + ": cannot open the file for writing (" +
-                             std::strerror(err) + ")");
-  }
-  const bool wrote = std::fwrite(text.data(), 1, text.size(), file.get()) == text.size();
-  const bool closed = std::fclose(file.release()) == 0;
-  if (!wrote || !closed)
-    throw std::runtime_error(path.string() + ": error while writing the file (" +
-                             std::strerror(errno) + "); its contents are incomplete");
+  writeFile(path, formatStorage(storage), mode);
 }
 
 }  // namespace sinew

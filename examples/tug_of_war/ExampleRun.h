@@ -101,12 +101,7 @@ inline void writeStates(const model::Model& m, const Storage& states, const Outp
 /// The block's contact mesh beside the model file, under the name the model gives it
 /// (the model file then opens in OpenSim and in `sinew simulate`).
 inline void writeContactMesh(const std::string& name, const OutputFolder& out) {
-  const fs::path path = out.path(name);
-  std::FILE* file = std::fopen(path.string().c_str(), out.mode() == WriteMode::Overwrite ? "wb" : "wbx");
-  if (!file) throw std::runtime_error("cannot write " + path.string());
-  const std::string_view text = kBlockMeshObj;
-  const bool written = std::fwrite(text.data(), 1, text.size(), file) == text.size();
-  if (std::fclose(file) != 0 || !written) throw std::runtime_error("cannot write " + path.string());
+  writeFile(out.path(name), kBlockMeshObj, out.mode());
 }
 
 /// "x, y, z" of the block's translations at s (for the summary line).

@@ -7,9 +7,9 @@
 // the contacts in its GeneralContactSubsystem and evaluates the springs).
 #include <benchmark/benchmark.h>
 
-#include <Simbody.h>
-
 #include <string>
+
+#include "tests/oracle/simbody/SimbodyMeshContact.h"
 
 namespace sinew::bench {
 namespace {
@@ -21,33 +21,23 @@ std::string blockMeshPath() {
 
 void simbodyBlockOnHalfSpace(benchmark::State& state) {
   using namespace SimTK;
-  MultibodySystem system;
-  SimbodyMatterSubsystem matter(system);
-  GeneralForceSubsystem forces(system);
-  GeneralContactSubsystem contacts(system);
-  const ContactSetIndex set = contacts.createContactSet();
-  const Body::Rigid body(MassProperties(20, Vec3(0), UnitInertia::brick(0.05, 0.05, 0.05)));
-  MobilizedBody::Free block(matter.Ground(), Transform(), body, Transform());
-  PolygonalMesh mesh;
-  mesh.loadObjFile(blockMeshPath());
-  contacts.addBody(set, block, ContactGeometry::TriangleMesh(mesh), Transform());
-  contacts.addBody(set, matter.updGround(), ContactGeometry::HalfSpace(),
-                   Transform(Rotation(-0.5 * Pi, ZAxis), Vec3(0)));
-  ElasticFoundationForce contact(forces, contacts, set);
-  contact.setBodyParameters(ContactSurfaceIndex(0), 1e7, 0.1, 0.2, 0.2, 0.01);
-  contact.setTransitionVelocity(0.01);
+  oracle::SimbodyMeshContact model(blockMeshPath(), MassProperties(20, Vec3(0), UnitInertia::brick(0.05, 0.05, 0.05)),
+                                   ContactGeometry::HalfSpace(), oracle::SimbodyMeshContact::floorFrame());
+  model.setMaterial(1e7, 0.1, 0.2, 0.2, 0.01, 0.01);
+  const MobilizedBody::Free& block = model.body();
+  MultibodySystem& system = model.system();
   State s = system.realizeTopology();
   block.setUToFitLinearVelocity(s, Vec3(0.1, -0.01, 0));
   int i = 0;
   for (auto _ : state) {
     block.setQToFitTranslation(s, Vec3(0, 0.05 - 1e-3 - 1e-6 * (i++ & 15), 0));
     system.realize(s, Stage::Dynamics);
-    benchmark::DoNotOptimize(&system.getRigidBodyForces(s, Stage::Dynamics)[0]);
+    benchmark::DoNotOptimize(&model.bodyForce(s));
   }
   // The contact force at exactly 1 mm, beside Sinew's (the same counter there).
   block.setQToFitTranslation(s, Vec3(0, 0.05 - 1e-3, 0));
   system.realize(s, Stage::Dynamics);
-  state.counters["Fy"] = system.getRigidBodyForces(s, Stage::Dynamics)[block.getMobilizedBodyIndex()][1][1];
+  state.counters["Fy"] = model.bodyForce(s)[1][1];
 }
 
 BENCHMARK(simbodyBlockOnHalfSpace)->Name("ElasticFoundation/block192_halfspace/simbody");

@@ -16,12 +16,12 @@
 namespace sinew {
 namespace {
 
-// A Pin whose axis passes through Bo (X_BM identity): H = [h; 0], so the
+// A Pin whose axis passes through Bo (M's origin at Bo): H = [h; 0], so the
 // one-mobility kernels skip the linear part. The operators that visit by the
 // number of mobilities only (calcMInvV) pass false and compute the zeros.
 template <class Mob>
 bool hasAxisAtBo(const Mob&, const Body& body) {
-  return std::is_same_v<Mob, PinMobilizer> && body.X_BMIsIdentity;
+  return std::is_same_v<Mob, PinMobilizer> && body.MoIsBo;
 }
 
 // Inputs: the body's spatial inertia about Bo, its children's P+.
@@ -95,7 +95,7 @@ SINEW_ALWAYS_INLINE void articulatedStep(const Body& body,
   }
   ArticulatedInertia P;
   gatherArticulatedInertia(body, pc, ac, b, P);
-  const bool formPplus = body.parent != kGround;
+  const bool formPplus = !body.parentFixedToGround;
   if constexpr (N == 0) {
     if (formPplus) ac[b].Pplus = P;
   } else if constexpr (N == 1) {
@@ -191,6 +191,7 @@ const ArticulatedInertiaCache& MultibodyTree::getArticulatedInertias(const State
   const TreeCache& c = getCache(s);
   forEachBodyTipToBase([&](const auto& mob, int b) {
     constexpr int N = std::decay_t<decltype(mob)>::kNu;
+    if (bodies_[b].fixedToGround) return;
     articulatedStep<N>(bodies_[b], c.position, cache.bodies, b, hasAxisAtBo(mob, bodies_[b]));
   });
   ++cache.evaluations;  // Ground's entry is not used and is not computed.
@@ -200,8 +201,9 @@ const ArticulatedInertiaCache& MultibodyTree::getArticulatedInertias(const State
 
 // Forward dynamics. When the articulated inertias are not yet valid for this q,
 // they are computed in the bias-force loop (and the lazy entry marked valid).
-// Ground's children form no P+ or z+, since nobody reads them, and Ground's
-// A_GB keeps the zero the cache was made with.
+// Bodies welded to Ground are skipped, and their children (Ground's included)
+// form no P+ or z+, since nobody reads them; Ground's A_GB keeps the zero the
+// cache was made with.
 void MultibodyTree::realizeAcceleration(const State& s, const Vector& mobilityForces,
                                         const std::vector<SpatialVec>& bodyForces_G,
                                         Vector& udot) const {
@@ -213,13 +215,14 @@ void MultibodyTree::realizeAcceleration(const State& s, const Vector& mobilityFo
   forEachBodyTipToBase([&](const auto& mob, int b) {
     constexpr int N = std::decay_t<decltype(mob)>::kNu;
     const Body& body = bodies_[b];
+    if (body.fixedToGround) return;
     const bool axisAtBo = hasAxisAtBo(mob, body);
     if (computeInertias) articulatedStep<N>(body, c.position, ac, b, axisAtBo);
     const BodyVelocityCache& vc = c.velocity[b];
     const SpatialVec w =
         gatherBiasForce(body, c.position, vc.gyroscopic_G, bodyForces_G[b], c.acceleration);
     biasForceKernel<N>(body.nu, c.position[b], ac[b], mobilityForces.data() + body.uStart,
-                       vc.coriolis_G, w, axisAtBo, body.parent != kGround, c.acceleration[b].zPlus,
+                       vc.coriolis_G, w, axisAtBo, !body.parentFixedToGround, c.acceleration[b].zPlus,
                        udot.data() + body.uStart);
   });
   if (computeInertias) {
@@ -246,13 +249,14 @@ void MultibodyTree::calcMInvV(const State& s, const Vector& v, Vector& MInvV) co
   SpatialVec zPlus;
   for (int b = getNumBodies() - 1; b >= 1; --b) {
     const Body& body = bodies_[b];
-    const bool parentIsBody = body.parent != kGround;
+    if (body.fixedToGround) continue;
+    const bool parentMoves = !body.parentFixedToGround;
     visitNu(body.mobilizer, [&](auto n) {
       biasForceKernel<decltype(n)::value>(body.nu, c.position[b], ac[b], v.data() + body.uStart,
-                                          none, z[b], false, parentIsBody, zPlus,
+                                          none, z[b], false, parentMoves, zPlus,
                                           MInvV.data() + body.uStart);
     });
-    if (parentIsBody) z[body.parent] += shiftForce(zPlus, c.position[b].p_PoBo_G);
+    if (parentMoves) z[body.parent] += shiftForce(zPlus, c.position[b].p_PoBo_G);
   }
   A[0].setZero();
   for (int b = 1; b < getNumBodies(); ++b) {

@@ -42,7 +42,7 @@ void calcH_FM_InG(const Mob& mob, const double* q, const Mat33& R_GF, Matrix6x6&
 }
 
 // Kinds whose Mo stays at Fo and whose H has no linear part at Mo: with Bo at
-// Mo (X_BM identity) the body turns about its own origin, so v_FM = 0 and
+// Mo (X_BM a pure rotation) the body turns about its own origin, so v_FM = 0 and
 // p_PoMo = p_PoBo, which the velocity pass uses to skip their terms.
 template <class Mob>
 inline constexpr bool kTurnsAboutMo =
@@ -71,8 +71,9 @@ SINEW_ALWAYS_INLINE void placeBody(const Mob& mob, const Body& body, const Rotat
                                    const BodyPositionCache& parent, BodyPositionCache& out) {
   const Vec3& p_GP = parent.X_GB.p();
   const Vec3 p_GF = p_GP + p_PoFo_G;
-  if (body.X_BMIsIdentity) {
+  if (body.MoIsBo) {  // X_GB = X_GM, or X_GM turned by the rotation X_MB
     out.X_GB = calcX_GM(mob, R_GF, p_GF, qb);
+    if (!body.X_BMIsIdentity) out.X_GB.setR(out.X_GB.R() * body.X_MB.R());
     out.p_PoBo_G = out.X_GB.p() - p_GP;
     out.p_PoMo_G = out.p_PoBo_G;
     out.p_MoBo_G.setZero();
@@ -88,7 +89,7 @@ SINEW_ALWAYS_INLINE void placeBody(const Mob& mob, const Body& body, const Rotat
   constexpr int N = Mob::kNu;
   if constexpr (N != 0) {
     calcH_FM_InG(mob, qb, R_GF.matrix(), out.H_GB);
-    if (!body.X_BMIsIdentity)  // the linear parts move from Mo to Bo
+    if (!body.MoIsBo)  // the linear parts move from Mo to Bo
       for (int j = 0; j < mob.nu(); ++j) {
         const Vec3 w_j = out.H_GB.col(j).template head<3>();
         out.H_GB.col(j).template tail<3>() += w_j.cross(out.p_MoBo_G);
@@ -125,7 +126,7 @@ SINEW_ALWAYS_INLINE void setGyroscopicForce(const SpatialInertia& M, const Vec3&
   out.gyroscopic_G.tail<3>() = M.mass * w_B.cross(w_B.cross(M.c));
 }
 
-// A Pin turning about Bo (X_BM identity): H = [h; 0], so V_GB = [w_P + h u;
+// A Pin turning about Bo (M's origin at Bo): H = [h; 0], so V_GB = [w_P + h u;
 // v_P + w_P x p_PoBo] and a_B = [w_P x h u; w_P x (w_P x p_PoBo)].
 void pinVelocityKernel(const Body& body, const double* u, const BodyPositionCache& pc,
                        const BodyVelocityCache& parent, BodyVelocityCache& out) {
@@ -149,11 +150,11 @@ void velocityKernel(const Mob& mob, const Body& body, const double* q, const dou
                     const BodyPositionCache& pc, const BodyVelocityCache& parent,
                     BodyVelocityCache& out) {
   if constexpr (std::is_same_v<Mob, PinMobilizer>) {
-    if (body.X_BMIsIdentity) return pinVelocityKernel(body, u, pc, parent, out);
+    if (body.MoIsBo) return pinVelocityKernel(body, u, pc, parent, out);
   }
   constexpr int N = Mob::kNu;
   // Turning about Bo = Mo: H has no linear part, v_FM = 0 and p_PoMo = p_PoBo.
-  const bool turnsAboutBo = kTurnsAboutMo<Mob> && body.X_BMIsIdentity;
+  const bool turnsAboutBo = kTurnsAboutMo<Mob> && body.MoIsBo;
   Vec3 w_FM, v_rel;  // H u, at Bo
   if constexpr (N == 1) {
     w_FM = u[body.uStart] * pc.H_GB.col(0).head<3>();
@@ -175,7 +176,7 @@ void velocityKernel(const Mob& mob, const Body& body, const double* q, const dou
   if (turnsAboutBo) {  // the linear bias is w_P x (w_P x p_PoBo)
     linearBias = w_P.cross(w_PxP);
   } else {
-    const Vec3 v_FM = body.X_BMIsIdentity ? v_rel : Vec3(v_rel - w_FM.cross(pc.p_MoBo_G));
+    const Vec3 v_FM = body.MoIsBo ? v_rel : Vec3(v_rel - w_FM.cross(pc.p_MoBo_G));
     linearBias = w_P.cross(w_P.cross(pc.p_PoMo_G) + 2.0 * v_FM);
   }
   if constexpr (!kHasConstantH<Mob>) {
@@ -183,7 +184,7 @@ void velocityKernel(const Mob& mob, const Body& body, const double* q, const dou
     alphaBias += mul(pc.R_GF, HDotU_F.head<3>());
     linearBias += mul(pc.R_GF, HDotU_F.tail<3>());
   }
-  if (!body.X_BMIsIdentity)
+  if (!body.MoIsBo)
     linearBias += alphaBias.cross(pc.p_MoBo_G) + w_B.cross(w_B.cross(pc.p_MoBo_G));
   out.coriolis_G.head<3>() = alphaBias;
   out.coriolis_G.tail<3>() = linearBias;

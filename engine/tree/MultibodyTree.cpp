@@ -55,6 +55,7 @@ BodyIndex MultibodyTree::addBody(const std::string& name, BodyIndex parent,
   body.X_MB = X_BM.inverse();
   body.X_PFIsIdentity = isIdentity(X_PF);
   body.X_BMIsIdentity = isIdentity(X_BM);
+  body.MoIsBo = X_BM.p().isZero(0.0);
   body.massProperties = massProperties;
   body.I_Bo_B = massProperties.inertiaAboutOrigin();
   body.I_Bo_BIsDiagonal = body.I_Bo_B.products().isZero(0.0);
@@ -80,6 +81,12 @@ void MultibodyTree::finalize(StateLayout& layout) {
     b.uStart = nu_;
     nq_ += b.nq;
     nu_ += b.nu;
+  }
+  bodies_[0].fixedToGround = true;
+  for (int b = 1; b < getNumBodies(); ++b) {  // parents come before their children
+    Body& body = bodies_[b];
+    body.parentFixedToGround = bodies_[body.parent].fixedToGround;
+    body.fixedToGround = body.parentFixedToGround && body.nu == 0;
   }
   kindRuns_.clear();
   for (int b = 1; b < getNumBodies(); ++b) {

@@ -32,11 +32,16 @@ struct Body {
   Transform X_MB;            ///< X_BM inverse, kept for the passes
   bool X_PFIsIdentity = false;  ///< lets the position pass skip a composition
   bool X_BMIsIdentity = false;
+  bool MoIsBo = false;       ///< X_BM is a pure rotation: M's origin is Bo (common in OpenSim joints)
   MassProperties massProperties;
   Inertia I_Bo_B;            ///< rotational inertia about Bo, in B
   bool I_Bo_BIsDiagonal = false;  ///< lets the position pass rotate 3 moments, not 6 entries
   int qStart = 0, nq = 0, uStart = 0, nu = 0;
   std::vector<BodyIndex> children;
+  /// Set by finalize(): Ground, or welded to Ground through bodies without
+  /// mobilities; such a body never moves, so the inward passes skip it.
+  bool fixedToGround = false;
+  bool parentFixedToGround = false;  ///< its parent never moves: it forms no P+ or z+
 };
 
 class MultibodyTree {

@@ -86,4 +86,27 @@ inline ModelSpec randomMixedTree(unsigned seed, int n) {
   return spec;
 }
 
+/// The shape of most OpenSim models: a base welded to Ground through two Welds,
+/// then n - 2 bodies of every kind whose frame M sits at the body origin (X_BM a
+/// pure rotation, as OpenSim's CustomJoints and child offset frames give), each on
+/// a random earlier body, the welded ones included.
+inline ModelSpec weldedBaseTree(unsigned seed, int n) {
+  std::mt19937 rng(seed);
+  ModelSpec spec;
+  spec.name = "weldedBase" + std::to_string(seed);
+  for (int i = 1; i <= n; ++i) {
+    BodySpec b;
+    b.name = "body" + std::to_string(i);
+    const bool welded = i <= 2;
+    b.parent = welded ? i - 1 : std::uniform_int_distribution<int>(1, i - 1)(rng);
+    b.mobilizer = welded ? WeldMobilizer{}
+                         : mobilizerOfKind(static_cast<int>((i + seed) % kNumMobilizerKinds));
+    b.X_PF = Transform(randomRotation(rng), randomVec3(rng, 0.5));
+    b.X_BM = Transform(randomRotation(rng), Vec3::Zero());
+    b.massProperties = randomMassProperties(rng);
+    spec.bodies.push_back(b);
+  }
+  return spec;
+}
+
 }  // namespace sinew::testing

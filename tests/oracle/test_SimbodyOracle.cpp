@@ -20,6 +20,7 @@
 #include "engine/math/LinearFunction.h"
 #include "engine/math/PolynomialFunction.h"
 #include "tests/models/TestModels.h"
+#include "tests/models/RandomTree.h"
 #include "tests/oracle/SimbodyModels.h"
 
 namespace sinew::testing {
@@ -141,6 +142,14 @@ void checkKind(const std::string& kind) {
 TEST_CASE("rodChain(10)") { checkModel(rodChain(10), false); }
 TEST_CASE("humanoid") { checkModel(humanoid(), true); }
 TEST_CASE("freeBlock") { checkModel(freeBlock(), true); }
+TEST_CASE("welded base, body frames M at the body origins") {
+  for (unsigned seed = 1; seed <= 3; ++seed) {
+    ModelSpec spec = weldedBaseTree(seed, 20);
+    for (BodySpec& b : spec.bodies)  // the peer takes function-based axes only from randomTree
+      if (std::holds_alternative<FunctionBasedMobilizer>(b.mobilizer)) b.mobilizer = PinMobilizer{};
+    checkModel(spec, true);
+  }
+}
 
 TEST_CASE("kind Weld") { checkKind("Weld"); }
 TEST_CASE("kind Pin") { checkKind("Pin"); }

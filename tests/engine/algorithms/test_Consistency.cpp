@@ -13,6 +13,7 @@ namespace {
 std::vector<ModelSpec> consistencyModels() {
   std::vector<ModelSpec> models = {rodChain(10), humanoid(), freeBlock()};
   for (unsigned seed = 1; seed <= 6; ++seed) models.push_back(randomMixedTree(seed, 20));
+  for (unsigned seed = 1; seed <= 3; ++seed) models.push_back(weldedBaseTree(seed, 20));
   return models;
 }
 
@@ -54,6 +55,19 @@ TEST_CASE("ABA agrees with a mass-matrix solve and RNEA inverts it, for every mo
                            residual);
     CHECK(residual.norm() <= 1e-10 * std::max(1.0, bias.norm()));
   }
+}
+
+TEST_CASE("bodies welded to Ground do not accelerate; the tree's first mobile bodies do") {
+  const auto system = buildSystem(weldedBaseTree(4, 12));
+  const MultibodyTree& tree = system->getTree();
+  State s = system->makeState();
+  randomizeState(*system, s, 8);
+  system->realize(s, Stage::Acceleration);
+  for (const int b : {1, 2}) CHECK(tree.getBodyAcceleration(s, BodyIndex(b)).norm() == 0.0);
+  double mobile = 0;
+  for (int b = 3; b < tree.getNumBodies(); ++b)
+    mobile += tree.getBodyAcceleration(s, BodyIndex(b)).norm();
+  CHECK(mobile > 0);
 }
 
 TEST_CASE("inverse dynamics of ABA's output returns the applied mobility forces") {

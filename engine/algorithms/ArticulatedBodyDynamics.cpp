@@ -30,8 +30,11 @@ SINEW_ALWAYS_INLINE void gatherArticulatedInertia(const Body& body,
                                                   const std::vector<BodyPositionCache>& pc,
                                                   const std::vector<BodyArticulatedCache>& ac,
                                                   int b, ArticulatedInertia& P) {
-  P.assign(pc[b].M_Bo_G);
-  for (BodyIndex child : body.children) ac[child].Pplus.addShiftedTo(P, pc[child].p_PoBo_G);
+  const std::vector<BodyIndex>& children = body.children;
+  if (children.empty()) return P.assign(pc[b].M_Bo_G);
+  ac[children[0]].Pplus.setShiftedPlus(pc[b].M_Bo_G, pc[children[0]].p_PoBo_G, P);
+  for (size_t k = 1; k < children.size(); ++k)
+    ac[children[k]].Pplus.addShiftedTo(P, pc[children[k]].p_PoBo_G);
 }
 
 // Inputs: P, H. Outputs: D^-1, G = P H D^-1 and, when the parent is a body

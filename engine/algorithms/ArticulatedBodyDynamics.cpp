@@ -10,6 +10,8 @@
 // and the outward step folds in the rest of Table 7.1's nu (-G^T a):
 //   udot = nu' - G^T (A+ + a),  A = A+ + a + H udot.
 // P itself lives only while its body's inertia step runs.
+#include <cmath>
+
 #include "engine/spatial/SmallKernels.h"
 #include "engine/tree/MultibodyTree.h"
 
@@ -37,6 +39,50 @@ SINEW_ALWAYS_INLINE void gatherArticulatedInertia(const Body& body,
     ac[children[k]].Pplus.addShiftedTo(P, pc[children[k]].p_PoBo_G);
 }
 
+// D^-1 for the joint inertia D = H^T P H (symmetric positive definite): Eigen's
+// closed forms up to 4x4; above (Free: 6x6) a Cholesky factor D = L L^T, L^-1
+// by forward substitution and D^-1 = L^-T L^-1, in plain loops of fixed size
+// (Eigen's general inverse and its Cholesky solve go through dynamic-size
+// kernels). A D that is not positive definite (a degenerate H) takes Eigen's
+// general inverse, so that it fails as before.
+template <int N, class Out>
+SINEW_ALWAYS_INLINE void invertJointInertia(const JointSquare<N>& D, Out&& DInv) {
+  if constexpr (N != Eigen::Dynamic && N <= 4) {
+    DInv = D.inverse();
+  } else {
+    const int n = static_cast<int>(D.rows());
+    JointSquare<N> L = JointSquare<N>::Zero(n, n), LInv = JointSquare<N>::Zero(n, n);
+    for (int j = 0; j < n; ++j) {
+      double d = D(j, j);
+      for (int k = 0; k < j; ++k) d -= L(j, k) * L(j, k);
+      if (!(d > 0)) {
+        DInv = D.inverse();
+        return;
+      }
+      L(j, j) = std::sqrt(d);
+      for (int i = j + 1; i < n; ++i) {
+        double x = D(i, j);
+        for (int k = 0; k < j; ++k) x -= L(i, k) * L(j, k);
+        L(i, j) = x / L(j, j);
+      }
+    }
+    for (int j = 0; j < n; ++j) {
+      LInv(j, j) = 1.0 / L(j, j);
+      for (int i = j + 1; i < n; ++i) {
+        double x = 0;
+        for (int k = j; k < i; ++k) x -= L(i, k) * LInv(k, j);
+        LInv(i, j) = x / L(i, i);
+      }
+    }
+    for (int j = 0; j < n; ++j)
+      for (int i = j; i < n; ++i) {
+        double x = 0;
+        for (int k = i; k < n; ++k) x += LInv(k, i) * LInv(k, j);
+        DInv(i, j) = DInv(j, i) = x;
+      }
+  }
+}
+
 // Inputs: P, H. Outputs: D^-1, G = P H D^-1 and, when the parent is a body
 // (Ground reads nothing), P+ = P - G H^T P, what the parent sees through the joint.
 template <int N>
@@ -50,7 +96,7 @@ void articulatedKernelMobile(int nu, const BodyPositionCache& pc, const Articula
   PH.template bottomRows<3>().noalias() += P.C * H.template bottomRows<3>();
   const JointSquare<N> D = H.transpose() * PH;
   auto DInv = leadingBlock<N>(ac.DInv, nu);
-  DInv = D.inverse();
+  invertJointInertia<N>(D, DInv);
   auto G = firstColumns<N>(ac.G, nu);
   G.noalias() = PH * DInv;
   if (!formPplus) return;

@@ -24,6 +24,7 @@ class GeneralizedSpringElement final : public ForceElement {
   GeneralizedSpringElement(std::string name, MobilitySlot slot, double stiffness, double rest,
                            double viscosity);
   void calcForces(const MultibodyTree& tree, const State& s, ForceAccumulator& f) const override;
+  ForceElementHooks getHooks() const override { return ForceElementHooks::none(); }
   double calcPotentialEnergy(const MultibodyTree& tree, const State& s) const override;
   /// tau at s (Velocity stage).
   double calcGeneralizedForce(const MultibodyTree& tree, const State& s) const;
@@ -43,6 +44,7 @@ class CoordinateLimitElement final : public ForceElement {
   };
   CoordinateLimitElement(std::string name, MobilitySlot slot, Parameters p);
   void calcForces(const MultibodyTree& tree, const State& s, ForceAccumulator& f) const override;
+  ForceElementHooks getHooks() const override { return ForceElementHooks::none(); }
   /// The elastic part's stored energy (exact integral of the ramped spring).
   double calcPotentialEnergy(const MultibodyTree& tree, const State& s) const override;
   double calcLimitForce(double q, double u) const;
@@ -67,6 +69,7 @@ class BushingElement final : public ForceElement {
   BushingElement(std::string name, BodyIndex body1, const Transform& X_B1F, BodyIndex body2,
                  const Transform& X_B2M, Parameters p);
   void calcForces(const MultibodyTree& tree, const State& s, ForceAccumulator& f) const override;
+  ForceElementHooks getHooks() const override { return ForceElementHooks::none(); }
   double calcPotentialEnergy(const MultibodyTree& tree, const State& s) const override;
   /// The spatial forces on body 1 and body 2 about their origins, in G (Velocity stage).
   void calcBodyForces(const MultibodyTree& tree, const State& s, SpatialVec& F_GB1,
@@ -94,6 +97,7 @@ class PrescribedForceElement final : public ForceElement {
   PrescribedForceElement(std::string name, Placement appliedFrame, Placement forceFrame,
                          Placement pointFrame, Triple force, Triple point, Triple torque);
   void calcForces(const MultibodyTree& tree, const State& s, ForceAccumulator& f) const override;
+  ForceElementHooks getHooks() const override { return ForceElementHooks::none(); }
 
   // What ForceReporter records (Position stage).
   bool hasForce() const { return force_[0] != nullptr; }
@@ -120,6 +124,7 @@ class CoordinateActuatorElement final : public ControlledElement {
   CoordinateActuatorElement(std::string name, ControlRange range, MobilitySlot slot,
                             double optimalForce);
   void calcForces(const MultibodyTree& tree, const State& s, ForceAccumulator& f) const override;
+  ForceElementHooks getHooks() const override { return ForceElementHooks::none(); }
   /// The scalar force (optimal_force * control; Velocity stage).
   double calcActuation(const State& s) const { return optimalForce_ * getControl(s); }
   /// The speed conjugate to it: actuation * speed is the power delivered (Velocity stage).
@@ -136,6 +141,7 @@ class PointActuatorElement final : public ControlledElement {
   PointActuatorElement(std::string name, ControlRange range, BodyIndex body, const Vec3& point, bool pointIsGlobal,
                        const Vec3& unitDirection, bool forceIsGlobal, double optimalForce);
   void calcForces(const MultibodyTree& tree, const State& s, ForceAccumulator& f) const override;
+  ForceElementHooks getHooks() const override { return ForceElementHooks::none(); }
   /// The scalar force (optimal_force * control; Velocity stage).
   double calcActuation(const State& s) const { return optimalForce_ * getControl(s); }
   /// The speed conjugate to it: actuation * speed is the power delivered (Velocity stage).
@@ -154,6 +160,7 @@ class TorqueActuatorElement final : public ControlledElement {
   TorqueActuatorElement(std::string name, ControlRange range, BodyIndex bodyA, BodyIndex bodyB, const Vec3& unitAxis,
                         bool torqueIsGlobal, double optimalForce);
   void calcForces(const MultibodyTree& tree, const State& s, ForceAccumulator& f) const override;
+  ForceElementHooks getHooks() const override { return ForceElementHooks::none(); }
   /// The scalar force (optimal_force * control; Velocity stage).
   double calcActuation(const State& s) const { return optimalForce_ * getControl(s); }
   /// The speed conjugate to it: actuation * speed is the power delivered (Velocity stage).

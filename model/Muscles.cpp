@@ -98,7 +98,7 @@ double Muscle::getLengtheningSpeed(const State& s) const {
   return realized("getLengtheningSpeed", s, Stage::Velocity).getPathLengtheningSpeed(s);
 }
 const Thelen2003Result& Muscle::getEvaluation(const State& s) const {
-  return realized("getEvaluation", s).getEvaluation(s).muscle;
+  return realized("getEvaluation", s).getMuscleResult(s);
 }
 double Muscle::getTendonLength(const State& s) const { return getEvaluation(s).tendonLength; }
 double Muscle::getPennationAngle(const State& s) const { return getEvaluation(s).pennationAngle; }

@@ -66,11 +66,12 @@ void GeometryPath::findActivePoints(const MultibodyTree& tree, const State& s,
               "make the workspace with this path's makeWorkspace()");
   ws.numUnitBodyForces = 0;
   ws.numUnitMovingPointForces = 0;
+  const std::vector<BodyPositionCache>& poses = tree.getCache(s).position;
   if (!hasConditionalPoints_) {
     ws.numActive = getNumPoints();
     for (int i = 0; i < ws.numActive; ++i) ws.active[i] = i;
     ws.length = rigidLength_;
-    for (const auto& [a, b] : nonRigidSegments_) addNonRigidSegment(tree, s, a, b, ws);
+    for (const auto& [a, b] : nonRigidSegments_) addNonRigidSegment(tree, s, poses, a, b, ws);
     return;
   }
   ws.numActive = 0;
@@ -83,7 +84,7 @@ void GeometryPath::findActivePoints(const MultibodyTree& tree, const State& s,
     if (rigid >= 0)
       ws.length += rigid;
     else
-      addNonRigidSegment(tree, s, a, b, ws);
+      addNonRigidSegment(tree, s, poses, a, b, ws);
   }
 }
 
@@ -92,35 +93,47 @@ double GeometryPath::rigidSegmentLength(int a, int b) const {
 }
 
 // The pull f_G at point i (r_GS from its body's origin, in G) joins its body's
-// spatial force, and a moving point's own entry.
+// spatial force (unless the body is ground), and a moving point's own entry.
 inline void GeometryPath::addUnitPull(const MultibodyTree& tree, const State& s, int i,
                                       const Vec3& r_GS, const Vec3& f_G,
                                       PathWorkspace& ws) const {
   const PathPoint& point = points_[i];
   const BodyIndex body = point.getBody();
-  if (ws.numUnitBodyForces == 0 || ws.unitBodyForces[ws.numUnitBodyForces - 1].body != body) {
-    PathBodyForce& added = ws.unitBodyForces[ws.numUnitBodyForces++];
-    added.body = body;
-    added.F_G.setZero();
+  if (body != kGround) {
+    if (ws.numUnitBodyForces == 0 || ws.unitBodyForces[ws.numUnitBodyForces - 1].body != body) {
+      PathBodyForce& added = ws.unitBodyForces[ws.numUnitBodyForces++];
+      added.body = body;
+      added.F_G.setZero();
+    }
+    SpatialVec& F_G = ws.unitBodyForces[ws.numUnitBodyForces - 1].F_G;
+    F_G.head<3>() += r_GS.cross(f_G);
+    F_G.tail<3>() += f_G;
   }
-  SpatialVec& F_G = ws.unitBodyForces[ws.numUnitBodyForces - 1].F_G;
-  F_G.head<3>() += r_GS.cross(f_G);
-  F_G.tail<3>() += f_G;
   if (point.getKind() == PathPoint::Kind::Moving)
     ws.unitMovingPointForces[ws.numUnitMovingPointForces++] =
         PathMovingPointForce{i, tree.expressGroundVectorInBody(s, body, f_G)};
 }
 
+// Ground's frame is G, so a point on it needs no rotation.
+inline Vec3 GeometryPath::calcFromBodyOriginInG(const std::vector<BodyPositionCache>& poses,
+                                                const State& s, int i) const {
+  const PathPoint& point = points_[i];
+  const Vec3 p_BS = point.calcLocationInBody(s);
+  return point.getBody() == kGround ? p_BS : poses[point.getBody()].X_GB.rotate(p_BS);
+}
+
 // A rigid segment only adds its length (see the header). Any other is located
 // in G and pulls its ends toward each other along its unit direction e.
-void GeometryPath::addNonRigidSegment(const MultibodyTree& tree, const State& s, int a, int b,
+void GeometryPath::addNonRigidSegment(const MultibodyTree& tree, const State& s,
+                                      const std::vector<BodyPositionCache>& poses, int a, int b,
                                       PathWorkspace& ws) const {
-  const std::vector<BodyPositionCache>& poses = tree.getCache(s).position;
-  const Transform& X_GA = poses[points_[a].getBody()].X_GB;
-  const Transform& X_GB = poses[points_[b].getBody()].X_GB;
-  const Vec3 r_GA = X_GA.rotate(points_[a].calcLocationInBody(s));  // from A's origin
-  const Vec3 r_GB = X_GB.rotate(points_[b].calcLocationInBody(s));
-  const Vec3 d = (X_GB.p() + r_GB) - (X_GA.p() + r_GA);
+  const Vec3 r_GA = calcFromBodyOriginInG(poses, s, a);
+  const Vec3 r_GB = calcFromBodyOriginInG(poses, s, b);
+  const BodyIndex A = points_[a].getBody(), B = points_[b].getBody();
+  // Ground's origin is G's: a point on it is located by r_GS alone.
+  const Vec3 p_GA = A == kGround ? r_GA : Vec3(poses[A].X_GB.p() + r_GA);
+  const Vec3 p_GB = B == kGround ? r_GB : Vec3(poses[B].X_GB.p() + r_GB);
+  const Vec3 d = p_GB - p_GA;
   const double length = d.norm();
   ws.length += length;
   if (length == 0) return;  // coincident points: no direction, no force
@@ -129,8 +142,7 @@ void GeometryPath::addNonRigidSegment(const MultibodyTree& tree, const State& s,
   addUnitPull(tree, s, b, r_GB, -e, ws);
 }
 
-void GeometryPath::requireTwoActive(const PathWorkspace& ws) const {
-  if (ws.numActive >= 2) return;
+void GeometryPath::throwTooFewActive(const PathWorkspace& ws) const {
   std::ostringstream out;
   out << "GeometryPath '" << name_ << "': a path needs at least two active points; got "
       << ws.numActive << " of " << getNumPoints() << "; check the ConditionalPathPoint ranges";

@@ -10,7 +10,8 @@
 // the line joining them, have no net force or moment on that body, nor power.
 // So only the other segments (those that cross between bodies, or end on a
 // moving point) are located in G; each evaluation reduces them, at Position,
-// to the spatial force a unit tension applies to each body the path touches.
+// to the spatial force a unit tension applies to each body the path touches
+// (ground excepted: it neither moves nor takes forces).
 // The lengthening speed is minus the power of those forces, and a tension T
 // applies T times them: nothing is recomputed per stage.
 //
@@ -24,8 +25,8 @@
 
 namespace sinew {
 
-/// The spatial force a unit tension applies to one body through the ends of
-/// the path's non-rigid segments on it: sum of [r_GS x f_GS; f_GS], about Bo, in G.
+/// The spatial force a unit tension applies to one body (not ground) through the
+/// ends of the path's non-rigid segments on it: sum of [r_GS x f_GS; f_GS], about Bo, in G.
 struct PathBodyForce {
   BodyIndex body;
   SpatialVec F_G = SpatialVec::Zero();
@@ -43,7 +44,7 @@ struct PathWorkspace {
   int numActive = 0;
   double length = 0;        ///< of the active polyline
   /// What a unit tension applies (Position stage); consecutive entries on one
-  /// body are merged.
+  /// body are merged, ground has none.
   std::vector<PathBodyForce> unitBodyForces;
   int numUnitBodyForces = 0;
   std::vector<PathMovingPointForce> unitMovingPointForces;
@@ -98,10 +99,17 @@ class GeometryPath {
                                PathWorkspace& ws) const;
 
  private:
-  void requireTwoActive(const PathWorkspace& ws) const;
+  void requireTwoActive(const PathWorkspace& ws) const {
+    if (ws.numActive < 2) throwTooFewActive(ws);
+  }
+  [[noreturn]] void throwTooFewActive(const PathWorkspace& ws) const;
+  /// Point i's location from its body's origin, expressed in G.
+  Vec3 calcFromBodyOriginInG(const std::vector<BodyPositionCache>& poses, const State& s,
+                             int i) const;
   /// The length of the segment from point a to point b (a < b) if it is rigid, else -1.
   double rigidSegmentLength(int a, int b) const;
-  void addNonRigidSegment(const MultibodyTree& tree, const State& s, int a, int b,
+  void addNonRigidSegment(const MultibodyTree& tree, const State& s,
+                          const std::vector<BodyPositionCache>& poses, int a, int b,
                           PathWorkspace& ws) const;
   void addUnitPull(const MultibodyTree& tree, const State& s, int i, const Vec3& r_GS,
                    const Vec3& f_G, PathWorkspace& ws) const;

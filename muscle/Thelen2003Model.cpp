@@ -62,6 +62,7 @@ Thelen2003Model::Thelen2003Model(const Thelen2003Parameters& p, Thelen2003Varian
   sinPhiMax_ = std::sin(p_.maximumPennationAngle);
   cosPhiMax_ = std::cos(p_.maximumPennationAngle);
   passiveScale_ = 1 / std::expm1(p_.kShapePassive);
+  lengtheningShape_ = (2 + 2 / p_.af) / (p_.flen - 1);
   const double e0 = p_.fmaxTendonStrain;
   if (variant_ == Thelen2003Variant::Current) {  // eq. 3 with f_SE(e0T) = 1 and C1 at the toe
     const double e3 = std::exp(kToeShape);
@@ -194,7 +195,7 @@ double Thelen2003Model::calcMaxFiberVelocity(double activation) const {
 Thelen2003Model::VelocityAndSlope Thelen2003Model::currentVelocityCurve(double aEff, double A,
                                                                         double Fm) const {
   const double c = 0.25 + 0.75 * aEff, Af = p_.af, Flen = p_.flen;
-  const double k = (2 + 2 / Af) / (Flen - 1);
+  const double k = lengtheningShape_;
   auto shortening = [&](double F) {
     const double b = A + F / Af;
     return VelocityAndSlope{c * (F - A) / b, c / b - c * (F - A) / (Af * b * b)};
@@ -218,7 +219,7 @@ Thelen2003Model::VelocityAndSlope Thelen2003Model::currentVelocityCurve(double a
 Thelen2003Model::VelocityAndSlope Thelen2003Model::deprecatedVelocityCurve(double A,
                                                                            double Fm) const {
   const double Af = p_.af, Flen = p_.flen, d = p_.damping;
-  const double k = (2 + 2 / Af) / (Flen - 1);
+  const double k = lengtheningShape_;
   auto shortening = [&](double F) {
     const double b = A + F / Af + d;
     return VelocityAndSlope{(F - A) / b, 1 / b - (F - A) / (Af * b * b)};
@@ -300,16 +301,18 @@ Thelen2003Model::Geometry Thelen2003Model::calcGeometry(double fiberLength,
                                                         double pathLength) const {
   Geometry g;
   g.fiberLength = std::max(minFiberLength_, fiberLength);
-  g.pennationAngle = calcPennationAngle(g.fiberLength);
-  // sin and cos of phi = asin(h / lM) in closed form (phi_max's are precomputed).
+  // sin and cos of phi = asin(h / lM) in closed form, clamped at phi_max as
+  // calcPennationAngle is (phi_max's are precomputed); the angle itself is left
+  // to calc(), which reports it.
+  const double sinUnclamped = pennated_ ? parallelogramHeight_ / g.fiberLength : 0;
   if (!pennated_) {
     g.sinPhi = 0;
     g.cosPhi = 1;
-  } else if (g.pennationAngle == p_.maximumPennationAngle) {
+  } else if (g.fiberLength <= minFiberLength_ || sinUnclamped >= sinPhiMax_) {
     g.sinPhi = sinPhiMax_;
     g.cosPhi = cosPhiMax_;
   } else {
-    g.sinPhi = parallelogramHeight_ / g.fiberLength;
+    g.sinPhi = sinUnclamped;
     g.cosPhi = std::sqrt(1 - g.sinPhi * g.sinPhi);
   }
   g.tendonLength = pathLength - g.fiberLength * g.cosPhi;
@@ -339,31 +342,50 @@ double Thelen2003Model::tendonStiffness(double tendonStrain) const {
 
 // --- Full evaluation -------------------------------------------------------
 
+Thelen2003Model::Core Thelen2003Model::calcCore(double activation, double fiberLength,
+                                                double pathLength) const {
+  Core c;
+  c.aEff = forceActivation(activation);
+  c.g = calcGeometry(fiberLength, pathLength);
+  c.normalizedFiberLength = c.g.fiberLength / p_.optimalFiberLength;
+  c.tendonStrain = c.g.tendonLength / p_.tendonSlackLength - 1;
+  c.fal = calcActiveForceLength(c.normalizedFiberLength);
+  c.fpe = calcPassiveForceLength(c.normalizedFiberLength);
+  c.fse = calcTendonForce(c.tendonStrain);
+  // Velocity: invert the force-velocity curve at Fm = f_SE/cos(phi) - f_PE.
+  c.Fm = c.fse / c.g.cosPhi - c.fpe;
+  c.vNorm = velocityCurve(c.aEff, c.fal, c.Fm).value;
+  c.vM = c.vNorm * calcMaxFiberVelocity(c.aEff);
+  c.clamped = fiberLength <= minFiberLength_ && c.vNorm <= 0;
+  return c;
+}
+
+Thelen2003Dynamics Thelen2003Model::calcDynamics(double activation, double fiberLength,
+                                                 double pathLength) const {
+  const Core c = calcCore(activation, fiberLength, pathLength);
+  return {p_.maxIsometricForce * c.fse, c.clamped ? 0 : c.vM};
+}
+
 void Thelen2003Model::calc(double activation, double fiberLength, double pathLength,
                            double pathSpeed, Thelen2003Result& out, bool withStiffness) const {
   const double F0 = p_.maxIsometricForce;
-  const double aEff = forceActivation(activation);
-  const Geometry g = calcGeometry(fiberLength, pathLength);
+  const Core c = calcCore(activation, fiberLength, pathLength);
+  const Geometry& g = c.g;
+  const double aEff = c.aEff, fal = c.fal, fpe = c.fpe, fse = c.fse, Fm = c.Fm;
+  const double vNorm = c.vNorm, vM = c.vM;
   out.activation = aEff;
   out.fiberLength = g.fiberLength;
-  out.pennationAngle = g.pennationAngle;
+  out.pennationAngle = calcPennationAngle(g.fiberLength);
   out.tendonLength = g.tendonLength;
-  out.normalizedFiberLength = g.fiberLength / p_.optimalFiberLength;
-  out.tendonStrain = g.tendonLength / p_.tendonSlackLength - 1;
-  const double fal = calcActiveForceLength(out.normalizedFiberLength);
-  const double fpe = calcPassiveForceLength(out.normalizedFiberLength);
-  const double fse = calcTendonForce(out.tendonStrain);
+  out.normalizedFiberLength = c.normalizedFiberLength;
+  out.tendonStrain = c.tendonStrain;
   out.activeForceLengthMultiplier = fal;
   out.passiveForceMultiplier = fpe;
   out.tendonForceMultiplier = fse;
 
-  // Velocity: invert the force-velocity curve at Fm = f_SE/cos(phi) - f_PE.
-  const double Fm = fse / g.cosPhi - fpe;
-  const double vNorm = velocityCurve(aEff, fal, Fm).value;
-  const double vM = vNorm * calcMaxFiberVelocity(aEff);
   const double phiDot = pennated_ ? -(vM / g.fiberLength) * (g.sinPhi / g.cosPhi) : 0;
   const double vMAlongTendon = vM * g.cosPhi - g.fiberLength * g.sinPhi * phiDot;
-  out.fiberClamped = fiberLength <= minFiberLength_ && vNorm <= 0;
+  out.fiberClamped = c.clamped;
   out.tendonForce = F0 * fse;
   out.passiveFiberForce = F0 * fpe;
   if (out.fiberClamped) {

@@ -71,6 +71,13 @@ struct Thelen2003Result {
                               ///< fiber velocity, fiber forces (not passive) and stiffnesses are 0
 };
 
+/// What the dynamics needs of one evaluation: the actuator force and dlM/dt
+/// (the same values calc() gives, without its reporting quantities).
+struct Thelen2003Dynamics {
+  double tendonForce = 0;    ///< F0 * f_SE, along the path
+  double fiberVelocity = 0;  ///< dlM/dt (0 while the fiber is clamped)
+};
+
 class Thelen2003Model {
  public:
   /// Validates as OpenSim does (plus F0, ls, Vmax > 0, threshold < 1, all finite);
@@ -109,6 +116,10 @@ class Thelen2003Model {
   /// withStiffness false leaves the three stiffnesses 0 (what dynamics does not need).
   void calc(double activation, double fiberLength, double pathLength,
             double pathLengtheningSpeed, Thelen2003Result& out, bool withStiffness = true) const;
+  /// The tendon force and fiber velocity of calc() (bit for bit), which do not
+  /// depend on the path's lengthening speed; for the hot path.
+  Thelen2003Dynamics calcDynamics(double activation, double fiberLength,
+                                  double pathLength) const;
   /// da/dt for excitation u. Current: a clamped to [amin, 1], tau = tau_a (0.5 + 1.5a)
   /// if u > a, else tau_d / (0.5 + 1.5a). Deprecated: tau_a if u >= a, else tau_d,
   /// a not clamped. u is never clamped.
@@ -140,7 +151,16 @@ class Thelen2003Model {
 
  private:
   struct Geometry {
-    double fiberLength, pennationAngle, cosPhi, sinPhi, tendonLength;
+    double fiberLength, cosPhi, sinPhi, tendonLength;
+  };
+  /// What calc() and calcDynamics() share: geometry, curves and the fiber velocity.
+  struct Core {
+    Geometry g;
+    double aEff, normalizedFiberLength, tendonStrain, fal, fpe, fse;
+    double Fm;     ///< f_SE/cos(phi) - f_PE
+    double vNorm;  ///< normalized fiber velocity
+    double vM;     ///< fiber velocity in m/s, before the clamp
+    bool clamped;  ///< the unilateral fiber clamp is active
   };
   struct VelocityAndSlope {
     double value, slope;  ///< v~ and dv~/dFm
@@ -151,6 +171,7 @@ class Thelen2003Model {
 
   void validate() const;
   Geometry calcGeometry(double fiberLength, double pathLength) const;
+  Core calcCore(double activation, double fiberLength, double pathLength) const;
   double forceActivation(double activation) const;
   double activeCapacity(double forceActivation, double activeForceLength) const;
   VelocityAndSlope velocityCurve(double aEff, double fal, double Fm) const;
@@ -180,6 +201,7 @@ class Thelen2003Model {
   std::string name_;
   double parallelogramHeight_ = 0, minFiberLength_ = 0;
   double sinPhiMax_ = 1, cosPhiMax_ = 0, passiveScale_ = 1;
+  double lengtheningShape_ = 0;  ///< (2 + 2/Af) / (Flen - 1), of the force-velocity curve
   bool pennated_ = false;
   double toeStrain_ = 0, toeForce_ = 0, linearStiffness_ = 0;  // tendon curve constants
 };

@@ -25,6 +25,9 @@ void Thelen2003MuscleElement::allocate(StateLayout& layout) {
   prototype.path = path_.makeWorkspace(*tree_);
   evaluation_ = layout.addCacheEntry(getName() + " evaluation", Stage::Position,
                                      std::move(prototype));
+  lengtheningSpeed_ =
+      layout.addCacheEntry(getName() + " path lengthening speed", Stage::Velocity, 0.0);
+  result_ = layout.addCacheEntry(getName() + " result", Stage::Dynamics, Thelen2003Result{});
 }
 
 void Thelen2003MuscleElement::realizePosition(const MultibodyTree& tree, const State& s) const {
@@ -33,18 +36,12 @@ void Thelen2003MuscleElement::realizePosition(const MultibodyTree& tree, const S
   e.pathLength = path_.calcLengthOfActive(e.path);
 }
 
-void Thelen2003MuscleElement::realizeVelocity(const MultibodyTree& tree, const State& s) const {
-  MuscleEvaluation& e = s.updCacheEntry(evaluation_);
-  e.pathLengtheningSpeed = path_.calcLengtheningSpeedOfActive(tree, s, e.path);
-}
-
 void Thelen2003MuscleElement::calcForces(const MultibodyTree& tree, const State& s,
                                          ForceAccumulator& f) const {
   // The muscle depends on z (activation, fiber length), which a State may change
   // without leaving Velocity: it is evaluated here, at Dynamics.
   MuscleEvaluation& e = s.updCacheEntry(evaluation_);
-  model_.calc(getActivation(s), getFiberLength(s), e.pathLength, e.pathLengtheningSpeed,
-              e.muscle, /*withStiffness=*/false);
+  e.muscle = model_.calcDynamics(getActivation(s), getFiberLength(s), e.pathLength);
   path_.addInTensionOfActive(tree, s, e.muscle.tendonForce, e.path, f);
 }
 
@@ -73,6 +70,18 @@ const MuscleEvaluation& Thelen2003MuscleElement::getEvaluation(const State& s) c
   return s.getCacheEntry(evaluation_);
 }
 
+const Thelen2003Result& Thelen2003MuscleElement::getMuscleResult(const State& s) const {
+  s.requireStage(Stage::Dynamics, "Thelen2003MuscleElement::getMuscleResult");
+  Thelen2003Result& result = s.updCacheEntry(result_);
+  if (!s.isCacheEntryValid(result_)) {
+    const MuscleEvaluation& e = s.getCacheEntry(evaluation_);
+    model_.calc(getActivation(s), getFiberLength(s), e.pathLength, getPathLengtheningSpeed(s),
+                result, /*withStiffness=*/false);
+    s.markCacheEntryValid(result_);
+  }
+  return result;
+}
+
 double Thelen2003MuscleElement::getPathLength(const State& s) const {
   s.requireStage(Stage::Position, "Thelen2003MuscleElement::getPathLength");
   return s.getCacheEntry(evaluation_).pathLength;
@@ -80,7 +89,12 @@ double Thelen2003MuscleElement::getPathLength(const State& s) const {
 
 double Thelen2003MuscleElement::getPathLengtheningSpeed(const State& s) const {
   s.requireStage(Stage::Velocity, "Thelen2003MuscleElement::getPathLengtheningSpeed");
-  return s.getCacheEntry(evaluation_).pathLengtheningSpeed;
+  double& speed = s.updCacheEntry(lengtheningSpeed_);
+  if (!s.isCacheEntryValid(lengtheningSpeed_)) {
+    speed = path_.calcLengtheningSpeedOfActive(*tree_, s, s.getCacheEntry(evaluation_).path);
+    s.markCacheEntryValid(lengtheningSpeed_);
+  }
+  return speed;
 }
 
 const Vector& Thelen2003MuscleElement::calcMomentArms(const MultibodyTree& tree,

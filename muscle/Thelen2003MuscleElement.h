@@ -7,11 +7,14 @@
 // so states tables carry OpenSim 4's labels):
 //   da/dt  = Thelen2003Model::calcActivationRate(excitation, a)
 //   dlM/dt = the fiber velocity from the inverted force-velocity curve.
-// Per evaluation, once: the path's active points and length at Position, its
-// lengthening speed at Velocity, and at Dynamics the whole muscle
-// (Thelen2003Result; it depends on z, which changes without invalidating
-// Velocity) with its tendon force applied along the path. Nothing allocates after
-// the State exists (the path workspace lives in the State's cache).
+// Per evaluation, once: the path's active points and length at Position, and at
+// Dynamics the muscle's tendon force and fiber velocity (Thelen2003Dynamics; they
+// depend on z, which changes without invalidating Velocity), the force applied
+// along the path. Neither needs the path's lengthening speed, nor the fiber
+// forces, pennation angle, ... of the full Thelen2003Result: those are for
+// reporting, computed when first asked for (getPathLengtheningSpeed,
+// getMuscleResult) and kept until the State changes. Nothing allocates after the
+// State exists (the path workspace lives in the State's cache).
 #include "engine/controls/ControlledElement.h"
 #include "muscle/GeometryPath.h"
 #include "muscle/Thelen2003Model.h"
@@ -21,9 +24,8 @@ namespace sinew {
 /// What one muscle evaluation leaves in the State's cache.
 struct MuscleEvaluation {
   PathWorkspace path;
-  double pathLength = 0;            ///< Position stage
-  double pathLengtheningSpeed = 0;  ///< Velocity stage
-  Thelen2003Result muscle;          ///< Dynamics stage (stiffnesses not computed: 0)
+  double pathLength = 0;      ///< Position stage
+  Thelen2003Dynamics muscle;  ///< Dynamics stage
 };
 
 class Thelen2003MuscleElement : public ControlledElement {
@@ -40,9 +42,12 @@ class Thelen2003MuscleElement : public ControlledElement {
 
   void allocate(StateLayout& layout) override;
   void realizePosition(const MultibodyTree& tree, const State& s) const override;
-  void realizeVelocity(const MultibodyTree& tree, const State& s) const override;
   void calcForces(const MultibodyTree& tree, const State& s, ForceAccumulator& f) const override;
   void calcZDot(const MultibodyTree& tree, const State& s, Vector& zdot) const override;
+  ForceElementHooks getHooks() const override {
+    return {.realizeInstance = false, .realizeTime = false, .realizePosition = true,
+            .realizeVelocity = false, .calcZDot = true, .realizeReport = false};
+  }
 
   const GeometryPath& getPath() const { return path_; }
   const Thelen2003Model& getModel() const { return model_; }
@@ -55,9 +60,13 @@ class Thelen2003MuscleElement : public ControlledElement {
   void setActivation(State& s, double activation) const;
   void setFiberLength(State& s, double fiberLength) const;
 
-  /// The cached evaluation (Dynamics stage; path length and speed from Velocity).
+  /// The cached evaluation (Dynamics stage; the path length from Position).
   const MuscleEvaluation& getEvaluation(const State& s) const;
-  /// The path's length (Position stage) and lengthening speed (Velocity stage).
+  /// Every muscle quantity at the State (Dynamics stage; stiffnesses not computed:
+  /// 0), computed on the first call and cached until the State backs up below Dynamics.
+  const Thelen2003Result& getMuscleResult(const State& s) const;
+  /// The path's length (Position stage) and lengthening speed (Velocity stage;
+  /// computed on the first call and cached until the State backs up below Velocity).
   double getPathLength(const State& s) const;
   double getPathLengtheningSpeed(const State& s) const;
   /// Moment arms r = -dL/dq about every mobility (Position stage; uses the cache's
@@ -78,6 +87,8 @@ class Thelen2003MuscleElement : public ControlledElement {
   const MultibodyTree* tree_;
   int activationIndex_ = -1, fiberLengthIndex_ = -1;
   CacheIndex<MuscleEvaluation> evaluation_;
+  CacheIndex<double> lengtheningSpeed_;  ///< lazily evaluated (getPathLengtheningSpeed)
+  CacheIndex<Thelen2003Result> result_;  ///< lazily evaluated (getMuscleResult)
 };
 
 }  // namespace sinew

@@ -26,11 +26,6 @@ void ControlledElement::setOwnControl(State& s, double control) const {
   s.updDiscreteVariable(controlVariable_)[0] = control;
 }
 
-double ControlledElement::getControl(const State& s) const {
-  s.requireStage(Stage::Velocity, "ControlledElement::getControl");
-  return s.getCacheEntry(cache_).values[controlIndex_];
-}
-
 void ControlledElement::bindControl(int controlIndex, CacheIndex<ControlsCache> cache) {
   controlIndex_ = controlIndex;
   cache_ = cache;

@@ -41,7 +41,10 @@ class ControlledElement : public ForceElement {
   /// Backs s up to Position (a discrete variable). Throws for a non-finite value.
   void setOwnControl(State& s, double control) const;
   /// The clamped total control (Velocity stage).
-  double getControl(const State& s) const;
+  double getControl(const State& s) const {
+    s.requireStage(Stage::Velocity, "ControlledElement::getControl");
+    return s.getCacheEntry(cache_).values[controlIndex_];
+  }
 
   /// Called by System::buildSystem once the controls cache exists.
   void bindControl(int controlIndex, CacheIndex<ControlsCache> cache);

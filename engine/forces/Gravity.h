@@ -13,6 +13,7 @@ class Gravity final : public ForceElement {
 
   void calcForces(const MultibodyTree& tree, const State& s,
                   ForceAccumulator& forces) const override;
+  ForceElementHooks getHooks() const override { return ForceElementHooks::none(); }
   /// -sum m g . p_GBc (zero at the ground origin).
   double calcPotentialEnergy(const MultibodyTree& tree, const State& s) const override;
 

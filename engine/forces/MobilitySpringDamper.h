@@ -18,6 +18,7 @@ class LinearMobilitySpring final : public ForceElement {
   void allocate(StateLayout& layout) override;
   void calcForces(const MultibodyTree& tree, const State& s,
                   ForceAccumulator& forces) const override;
+  ForceElementHooks getHooks() const override { return ForceElementHooks::none(); }
   double calcPotentialEnergy(const MultibodyTree& tree, const State& s) const override;
 
   double getStiffness(const State& s) const { return s.getInstanceParameter(stiffnessIndex_); }
@@ -38,6 +39,7 @@ class LinearMobilityDamper final : public ForceElement {
   void allocate(StateLayout& layout) override;
   void calcForces(const MultibodyTree& tree, const State& s,
                   ForceAccumulator& forces) const override;
+  ForceElementHooks getHooks() const override { return ForceElementHooks::none(); }
   double getDamping(const State& s) const { return s.getInstanceParameter(dampingIndex_); }
   void setDamping(State& s, double c) const { s.setInstanceParameter(dampingIndex_, c); }
 

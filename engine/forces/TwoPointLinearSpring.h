@@ -12,6 +12,7 @@ class TwoPointLinearSpring final : public ForceElement {
                        std::string name = "two-point spring");
   void calcForces(const MultibodyTree& tree, const State& s,
                   ForceAccumulator& forces) const override;
+  ForceElementHooks getHooks() const override { return ForceElementHooks::none(); }
   double calcPotentialEnergy(const MultibodyTree& tree, const State& s) const override;
   /// Current length (Position stage).
   double calcLength(const MultibodyTree& tree, const State& s) const;

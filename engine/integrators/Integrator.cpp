@@ -450,7 +450,8 @@ void Integrator::realizeDerivatives(Vector& ydot) {
   ydot.head(nq_) = advanced_.getQDot();
   ydot.segment(nq_, nu_) = advanced_.getUDot();
   ydot.tail(nz_) = advanced_.getZDot();
-  if (!nonFinite_.found && !ydot.allFinite())
+  // A non-finite entry makes the sum non-finite (a sum that overflows records nothing).
+  if (!nonFinite_.found && !std::isfinite(ydot.sum()))
     recordNonFinite(ydot, true, advanced_.getTime());
 }
 

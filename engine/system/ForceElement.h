@@ -18,6 +18,16 @@ struct ForceAccumulator {
   Vector& mobilityForces;                 ///< per mobility (size nu)
 };
 
+/// Which of a force element's optional hooks do work (calcForces always runs).
+/// The System calls an element's hook only where it says so, so an element that
+/// declares no work at a stage costs nothing there.
+struct ForceElementHooks {
+  bool realizeInstance = true, realizeTime = true, realizePosition = true,
+       realizeVelocity = true, calcZDot = true, realizeReport = true;
+  /// For an element that only adds forces.
+  static constexpr ForceElementHooks none() { return {false, false, false, false, false, false}; }
+};
+
 class ForceElement {
  public:
   explicit ForceElement(std::string name) : name_(std::move(name)) {}
@@ -26,6 +36,9 @@ class ForceElement {
 
   /// Topology: reserve this element's variables and cache entries.
   virtual void allocate(StateLayout&) {}
+  /// The hooks below that this element implements (read once, by buildSystem).
+  /// Default: all; an element overriding a hook must not declare it false.
+  virtual ForceElementHooks getHooks() const { return {}; }
   virtual void realizeInstance(const MultibodyTree&, const State&) const {}
   virtual void realizeTime(const MultibodyTree&, const State&) const {}
   /// Position and Velocity: the tree is realized to that stage (and the State

@@ -32,6 +32,16 @@ void System::buildSystem() {
   auto layout = std::make_shared<StateLayout>();
   tree_.finalize(*layout);
   for (auto& f : forces_) f->allocate(*layout);
+  hooked_ = HookedForces{};
+  for (const auto& f : forces_) {
+    const ForceElementHooks hooks = f->getHooks();
+    if (hooks.realizeInstance) hooked_.instance.push_back(f.get());
+    if (hooks.realizeTime) hooked_.time.push_back(f.get());
+    if (hooks.realizePosition) hooked_.position.push_back(f.get());
+    if (hooks.realizeVelocity) hooked_.velocity.push_back(f.get());
+    if (hooks.calcZDot) hooked_.zDot.push_back(f.get());
+    if (hooks.realizeReport) hooked_.report.push_back(f.get());
+  }
   for (auto& c : controllers_) c->allocate(*layout);
   std::vector<ControlledElement*> controlled;
   for (auto& f : forces_)
@@ -98,22 +108,22 @@ void System::realizeStage(const State& s, Stage stage) const {
     case Stage::Model:
       break;
     case Stage::Instance:
-      for (const auto& f : forces_) f->realizeInstance(tree_, s);
+      for (const ForceElement* f : hooked_.instance) f->realizeInstance(tree_, s);
       break;
     case Stage::Time:
-      for (const auto& f : forces_) f->realizeTime(tree_, s);
+      for (const ForceElement* f : hooked_.time) f->realizeTime(tree_, s);
       break;
     case Stage::Position:
       tree_.realizePosition(s);
       realizeElementsAt(s, Stage::Position, [&] {
-        for (const auto& f : forces_) f->realizePosition(tree_, s);
+        for (const ForceElement* f : hooked_.position) f->realizePosition(tree_, s);
       });
       break;
     case Stage::Velocity:
       tree_.realizeVelocity(s);
       tree_.calcQDot(s, s.getU(), s.updQDotCache());
       realizeElementsAt(s, Stage::Velocity, [&] {
-        for (const auto& f : forces_) f->realizeVelocity(tree_, s);
+        for (const ForceElement* f : hooked_.velocity) f->realizeVelocity(tree_, s);
         computeControls(s);
       });
       break;
@@ -134,11 +144,11 @@ void System::realizeStage(const State& s, Stage stage) const {
         constraints_.realizeAcceleration(s, applied.mobilityForces, applied.bodyForces_G);
       Vector& zdot = s.updZDotCache();
       zdot.setZero();
-      for (const auto& f : forces_) f->calcZDot(tree_, s, zdot);
+      for (const ForceElement* f : hooked_.zDot) f->calcZDot(tree_, s, zdot);
       break;
     }
     case Stage::Report:
-      for (const auto& f : forces_) f->realizeReport(tree_, s);
+      for (const ForceElement* f : hooked_.report) f->realizeReport(tree_, s);
       break;
   }
 }

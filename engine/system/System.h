@@ -133,8 +133,14 @@ class System {
   void realizeElementsAt(const State& s, Stage stage, Hooks&& hooks) const;
   void computeControls(const State& s) const;
 
+  /// The force elements whose optional hook runs at each stage (getHooks()).
+  struct HookedForces {
+    std::vector<const ForceElement*> instance, time, position, velocity, zDot, report;
+  };
+
   MultibodyTree tree_;
   std::vector<std::unique_ptr<ForceElement>> forces_;
+  HookedForces hooked_;
   std::vector<std::unique_ptr<ControllerElement>> controllers_;
   std::vector<const ControlledElement*> controlled_;
   CacheIndex<ControlsCache> controlsIndex_;

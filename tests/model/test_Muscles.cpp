@@ -63,6 +63,32 @@ TEST_CASE("muscles: equilibrium balances tendon and fiber, and the state variabl
   }
 }
 
+TEST_CASE("muscles: the lazily computed speed and reporting quantities follow every change of the State") {
+  Model m = slidingTugOfWar();
+  State s = m.initSystem();
+  const Muscle& left = muscle(m, "left");
+  const Coordinate& x = m.getCoordinate("x");
+  x.setValue(s, 0.03);
+  left.setActivation(s, 0.3);
+  equilibrateMuscles(m, s);
+  for (double speed : {0.3, -0.2}) {
+    CAPTURE(speed);
+    x.setSpeedValue(s, speed);
+    // The left path runs from x = -0.35 to the block: dL/dt = dx/dt.
+    CHECK(left.getLengtheningSpeed(s) == doctest::Approx(speed).epsilon(1e-12));
+    const Thelen2003Result& r = left.getEvaluation(s);
+    CHECK(r.tendonVelocity + r.fiberVelocityAlongTendon == doctest::Approx(speed).epsilon(1e-12));
+    CHECK(r.activation == 0.3);
+  }
+  // z changes without leaving Velocity: the result is recomputed, the speed kept.
+  const double tendonForce = left.getTendonForce(s);
+  left.setActivation(s, 0.6);
+  CHECK(left.getEvaluation(s).activation == 0.6);
+  CHECK(left.getTendonForce(s) == tendonForce);  // the tendon force depends on lengths only
+  CHECK(left.getFiberVelocity(s) != 0);          // out of equilibrium at the new activation
+  CHECK(left.getLengtheningSpeed(s) == doctest::Approx(-0.2).epsilon(1e-12));
+}
+
 TEST_CASE("muscles: the tension acts as generalized forces r T, with r = -dL/dq") {
   Model m = slidingTugOfWar();
   m.setGravity(Vec3::Zero());

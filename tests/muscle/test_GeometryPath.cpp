@@ -194,10 +194,16 @@ TEST_CASE("GeometryPath: power of the tension equals -T times the lengthening sp
   f += mobilityForces;
   const double speed = path.calcLengtheningSpeed(tree, s, ws);
   CHECK(f.dot(u) == doctest::Approx(-tension * speed).epsilon(1e-12));
-  // Equal and opposite segment forces: no net force on the whole system.
+  // Equal and opposite segment forces: no net force on the whole system, so the
+  // moving bodies' net force balances the pull T e on the origin, on ground (which
+  // the path leaves out of the body forces: ground takes none).
+  CHECK(bodyForces[kGround].norm() == 0);
   SpatialVec total = SpatialVec::Zero();
   for (const SpatialVec& F : bodyForces) total += F;
-  CHECK(total.tail<3>().norm() < 1e-12);
+  const Vec3 p_GV = tree.getBodyTransform(s, BodyIndex(1)) * Vec3(0.1, -0.6, -0.02);
+  const Vec3 e = (p_GV - Vec3(0.3, 0.2, 0.05)).normalized();  // origin to via, in G
+  CHECK((total.tail<3>() + tension * e).norm() < 1e-12);
+  CHECK(total.tail<3>().norm() > 1);
 }
 
 TEST_CASE("GeometryPath: runs of points on one body (rigid segments) keep length, moment arms and power") {

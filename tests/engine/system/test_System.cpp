@@ -111,6 +111,69 @@ TEST_CASE("a force element's state variable is integrated with the rest") {
   CHECK(s.getU()[0] == doctest::Approx(u).epsilon(1e-10));
 }
 
+/// The hook calls a CountingElement received.
+struct HookCalls {
+  int instance = 0, time = 0, position = 0, velocity = 0, forces = 0, zDot = 0, report = 0;
+};
+
+/// Declares the hooks it is given and counts the calls of every hook.
+class CountingElement final : public ForceElement {
+ public:
+  CountingElement(std::string name, ForceElementHooks hooks, HookCalls& calls)
+      : ForceElement(std::move(name)), hooks_(hooks), calls_(calls) {}
+  ForceElementHooks getHooks() const override { return hooks_; }
+  void realizeInstance(const MultibodyTree&, const State&) const override { ++calls_.instance; }
+  void realizeTime(const MultibodyTree&, const State&) const override { ++calls_.time; }
+  void realizePosition(const MultibodyTree&, const State&) const override { ++calls_.position; }
+  void realizeVelocity(const MultibodyTree&, const State&) const override { ++calls_.velocity; }
+  void calcForces(const MultibodyTree&, const State&, ForceAccumulator&) const override {
+    ++calls_.forces;
+  }
+  void calcZDot(const MultibodyTree&, const State&, Vector&) const override { ++calls_.zDot; }
+  void realizeReport(const MultibodyTree&, const State&) const override { ++calls_.report; }
+
+ private:
+  ForceElementHooks hooks_;
+  HookCalls& calls_;
+};
+
+TEST_CASE("the System calls a force element's hooks only at the stages it declares") {
+  System system;
+  system.updTree().addBody("rod", kGround, Transform(), PinMobilizer{}, Transform(),
+                           MassProperties(1.0, Vec3(0, -0.5, 0), Inertia(0.1, 0.1, 0.1)));
+  HookCalls all, positionOnly, none;
+  system.addForce<CountingElement>("all", ForceElementHooks{}, all);
+  ForceElementHooks position = ForceElementHooks::none();
+  position.realizePosition = true;
+  system.addForce<CountingElement>("position only", position, positionOnly);
+  system.addForce<CountingElement>("none", ForceElementHooks::none(), none);
+  system.buildSystem();
+  State s = system.makeState();
+  system.realize(s, Stage::Report);
+  CHECK(all.instance == 1);
+  CHECK(all.time == 1);
+  CHECK(all.position == 1);
+  CHECK(all.velocity == 1);
+  CHECK(all.zDot == 1);
+  CHECK(all.report == 1);
+  CHECK(positionOnly.position == 1);
+  CHECK(positionOnly.instance + positionOnly.time + positionOnly.velocity + positionOnly.zDot +
+            positionOnly.report == 0);
+  CHECK(none.instance + none.time + none.position + none.velocity + none.zDot + none.report == 0);
+  // calcForces is not optional.
+  CHECK(all.forces == 1);
+  CHECK(positionOnly.forces == 1);
+  CHECK(none.forces == 1);
+  // A new q realizes Position again, and only what depends on it.
+  s.updQ()[0] = 0.3;
+  system.realize(s, Stage::Acceleration);
+  CHECK(all.time == 1);
+  CHECK(all.position == 2);
+  CHECK(all.velocity == 2);
+  CHECK(positionOnly.position == 2);
+  CHECK(none.forces == 2);
+}
+
 TEST_CASE("explicit Euler converges at first order") {
   const auto system = buildSystem(rodChain(1));
   auto finalAngle = [&](FixedStepMethod method, double h) {

@@ -1,5 +1,6 @@
 #include "muscle/GeometryPath.h"
 
+#include <algorithm>
 #include <sstream>
 #include <stdexcept>
 
@@ -38,6 +39,26 @@ GeometryPath::GeometryPath(const MultibodyTree& tree, std::vector<PathPoint> poi
   }
   for (const PathPoint& point : points_)
     hasConditionalPoints_ |= point.getKind() == PathPoint::Kind::Conditional;
+  allFixed_ = std::all_of(points_.begin(), points_.end(), [](const PathPoint& point) {
+    return point.getKind() == PathPoint::Kind::Fixed;
+  });
+  if (allFixed_) resolveFixedSegments();
+}
+
+void GeometryPath::resolveFixedSegments() {
+  const auto unitForceOf = [&](BodyIndex body) {
+    if (body == kGround) return -1;
+    if (fixedUnitForceBodies_.empty() || fixedUnitForceBodies_.back() != body)
+      fixedUnitForceBodies_.push_back(body);
+    return static_cast<int>(fixedUnitForceBodies_.size()) - 1;
+  };
+  for (const auto& [a, b] : nonRigidSegments_) {
+    FixedSegment segment{points_[a].getBody(), points_[b].getBody(),
+                         points_[a].getFixedLocationInBody(), points_[b].getFixedLocationInBody()};
+    segment.forceA = unitForceOf(segment.bodyA);
+    segment.forceB = unitForceOf(segment.bodyB);
+    fixedSegments_.push_back(segment);
+  }
 }
 
 void GeometryPath::resolveCoordinates(const MultibodyTree& tree) {
@@ -71,7 +92,10 @@ void GeometryPath::findActivePoints(const MultibodyTree& tree, const State& s,
     ws.numActive = getNumPoints();
     for (int i = 0; i < ws.numActive; ++i) ws.active[i] = i;
     ws.length = rigidLength_;
-    for (const auto& [a, b] : nonRigidSegments_) addNonRigidSegment(tree, s, poses, a, b, ws);
+    if (allFixed_)
+      addFixedSegments(poses, ws);
+    else
+      for (const auto& [a, b] : nonRigidSegments_) addNonRigidSegment(tree, s, poses, a, b, ws);
     return;
   }
   ws.numActive = 0;
@@ -140,6 +164,40 @@ void GeometryPath::addNonRigidSegment(const MultibodyTree& tree, const State& s,
   const Vec3 e = d / length;
   addUnitPull(tree, s, a, r_GA, e, ws);
   addUnitPull(tree, s, b, r_GB, -e, ws);
+}
+
+void GeometryPath::addFixedSegments(const std::vector<BodyPositionCache>& poses,
+                                    PathWorkspace& ws) const {
+  ws.numUnitBodyForces = static_cast<int>(fixedUnitForceBodies_.size());
+  for (int k = 0; k < ws.numUnitBodyForces; ++k) {
+    ws.unitBodyForces[k].body = fixedUnitForceBodies_[k];
+    ws.unitBodyForces[k].F_G.setZero();
+  }
+  // r_GS from the body's origin and p_GS from G's, as calcFromBodyOriginInG and
+  // addNonRigidSegment compute them.
+  const auto locate = [&](BodyIndex body, const Vec3& p_BS, Vec3& r_GS) {
+    if (body == kGround) return r_GS = p_BS;
+    const Transform& X_GB = poses[body].X_GB;
+    r_GS = X_GB.rotate(p_BS);
+    return Vec3(X_GB.p() + r_GS);
+  };
+  const auto pull = [&](int k, const Vec3& r_GS, const Vec3& f_G) {
+    SpatialVec& F_G = ws.unitBodyForces[k].F_G;
+    F_G.head<3>() += r_GS.cross(f_G);
+    F_G.tail<3>() += f_G;
+  };
+  for (const FixedSegment& segment : fixedSegments_) {
+    Vec3 r_GA, r_GB;
+    const Vec3 p_GA = locate(segment.bodyA, segment.p_AS, r_GA);
+    const Vec3 p_GB = locate(segment.bodyB, segment.p_BS, r_GB);
+    const Vec3 d = p_GB - p_GA;
+    const double length = d.norm();
+    ws.length += length;
+    if (length == 0) continue;  // coincident points: no direction, no force
+    const Vec3 e = d / length;
+    if (segment.forceA >= 0) pull(segment.forceA, r_GA, e);
+    if (segment.forceB >= 0) pull(segment.forceB, r_GB, -e);
+  }
 }
 
 void GeometryPath::throwTooFewActive(const PathWorkspace& ws) const {

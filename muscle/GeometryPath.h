@@ -113,6 +113,19 @@ class GeometryPath {
                           PathWorkspace& ws) const;
   void addUnitPull(const MultibodyTree& tree, const State& s, int i, const Vec3& r_GS,
                    const Vec3& f_G, PathWorkspace& ws) const;
+  /// A non-rigid segment of a path of fixed points only, resolved once: its ends'
+  /// bodies and locations in them, and the unit body forces their pulls join
+  /// (indices into PathWorkspace::unitBodyForces, merged as addUnitPull merges
+  /// them; -1 on ground).
+  struct FixedSegment {
+    BodyIndex bodyA, bodyB;
+    Vec3 p_AS, p_BS;
+    int forceA = -1, forceB = -1;
+  };
+  void resolveFixedSegments();
+  /// addNonRigidSegment for every segment of an all-fixed path, without looking
+  /// at its points.
+  void addFixedSegments(const std::vector<BodyPositionCache>& poses, PathWorkspace& ws) const;
 
   std::string name_;
   std::vector<PathPoint> points_;
@@ -122,6 +135,10 @@ class GeometryPath {
   bool hasConditionalPoints_ = false;
   double rigidLength_ = 0;
   std::vector<std::pair<int, int>> nonRigidSegments_;
+  // When every point is fixed, the same segments resolved (the common case).
+  bool allFixed_ = false;
+  std::vector<FixedSegment> fixedSegments_;
+  std::vector<BodyIndex> fixedUnitForceBodies_;  ///< of the unit body forces, in order
 };
 
 }  // namespace sinew

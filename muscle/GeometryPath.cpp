@@ -173,23 +173,18 @@ void GeometryPath::addFixedSegments(const std::vector<BodyPositionCache>& poses,
     ws.unitBodyForces[k].body = fixedUnitForceBodies_[k];
     ws.unitBodyForces[k].F_G.setZero();
   }
-  // r_GS from the body's origin and p_GS from G's, as calcFromBodyOriginInG and
-  // addNonRigidSegment compute them.
-  const auto locate = [&](BodyIndex body, const Vec3& p_BS, Vec3& r_GS) {
-    if (body == kGround) return r_GS = p_BS;
-    const Transform& X_GB = poses[body].X_GB;
-    r_GS = X_GB.rotate(p_BS);
-    return Vec3(X_GB.p() + r_GS);
-  };
   const auto pull = [&](int k, const Vec3& r_GS, const Vec3& f_G) {
     SpatialVec& F_G = ws.unitBodyForces[k].F_G;
     F_G.head<3>() += r_GS.cross(f_G);
     F_G.tail<3>() += f_G;
   };
+  // Ground's pose is the identity, so its points come out as calcFromBodyOriginInG
+  // and addNonRigidSegment locate them, without a branch.
   for (const FixedSegment& segment : fixedSegments_) {
-    Vec3 r_GA, r_GB;
-    const Vec3 p_GA = locate(segment.bodyA, segment.p_AS, r_GA);
-    const Vec3 p_GB = locate(segment.bodyB, segment.p_BS, r_GB);
+    const Transform& X_GA = poses[segment.bodyA].X_GB;
+    const Transform& X_GB = poses[segment.bodyB].X_GB;
+    const Vec3 r_GA = X_GA.rotate(segment.p_AS), r_GB = X_GB.rotate(segment.p_BS);
+    const Vec3 p_GA = X_GA.p() + r_GA, p_GB = X_GB.p() + r_GB;
     const Vec3 d = p_GB - p_GA;
     const double length = d.norm();
     ws.length += length;

@@ -192,8 +192,8 @@ double Thelen2003Model::calcMaxFiberVelocity(double activation) const {
 
 // 4.x: v~ = (0.25 + 0.75a)(Fm - A)/b, extrapolated with the analytic slope
 // below Fm = 0 and above Fm = threshold Flen A.
-Thelen2003Model::VelocityAndSlope Thelen2003Model::currentVelocityCurve(double aEff, double A,
-                                                                        double Fm) const {
+inline Thelen2003Model::VelocityAndSlope Thelen2003Model::currentVelocityCurve(
+    double aEff, double A, double Fm) const {
   const double c = 0.25 + 0.75 * aEff, Af = p_.af, Flen = p_.flen;
   const double k = lengtheningShape_;
   auto shortening = [&](double F) {
@@ -242,8 +242,8 @@ Thelen2003Model::VelocityAndSlope Thelen2003Model::deprecatedVelocityCurve(doubl
   return line(F0, lengthening(F0), F1, lengthening(F1), Fm);
 }
 
-Thelen2003Model::VelocityAndSlope Thelen2003Model::velocityCurve(double aEff, double fal,
-                                                                 double Fm) const {
+inline Thelen2003Model::VelocityAndSlope Thelen2003Model::velocityCurve(double aEff, double fal,
+                                                                        double Fm) const {
   const double A = activeCapacity(aEff, fal);
   return variant_ == Thelen2003Variant::Current ? currentVelocityCurve(aEff, A, Fm)
                                                 : deprecatedVelocityCurve(A, Fm);
@@ -342,8 +342,9 @@ double Thelen2003Model::tendonStiffness(double tendonStrain) const {
 
 // --- Full evaluation -------------------------------------------------------
 
-Thelen2003Model::Core Thelen2003Model::calcCore(double activation, double fiberLength,
-                                                double pathLength) const {
+// Inline: calcDynamics keeps only three of its results.
+inline Thelen2003Model::Core Thelen2003Model::calcCore(double activation, double fiberLength,
+                                                       double pathLength) const {
   Core c;
   c.aEff = forceActivation(activation);
   c.g = calcGeometry(fiberLength, pathLength);

@@ -72,6 +72,9 @@ PathWorkspace GeometryPath::makeWorkspace(const MultibodyTree& tree) const {
 PathWorkspace GeometryPath::makeWorkspace(int numBodies, int nu) const {
   PathWorkspace ws;
   ws.active.assign(points_.size(), -1);
+  // Without conditional points every point is active at every State.
+  if (!hasConditionalPoints_)
+    for (int i = 0; i < getNumPoints(); ++i) ws.active[i] = i;
   // Each segment pulls at both ends: at most two entries per point.
   ws.unitBodyForces.assign(2 * points_.size(), PathBodyForce{});
   ws.unitMovingPointForces.assign(2 * points_.size(), PathMovingPointForce{});
@@ -89,8 +92,7 @@ void GeometryPath::findActivePoints(const MultibodyTree& tree, const State& s,
   ws.numUnitMovingPointForces = 0;
   const std::vector<BodyPositionCache>& poses = tree.getCache(s).position;
   if (!hasConditionalPoints_) {
-    ws.numActive = getNumPoints();
-    for (int i = 0; i < ws.numActive; ++i) ws.active[i] = i;
+    ws.numActive = getNumPoints();  // ws.active lists them all since makeWorkspace()
     ws.length = rigidLength_;
     if (allFixed_)
       addFixedSegments(poses, ws);
@@ -252,6 +254,12 @@ void GeometryPath::addInTensionOfActive(const MultibodyTree&, const State& s,
     const PathBodyForce& unit = ws.unitBodyForces[k];
     forces.bodyForces_G[unit.body] += tension * unit.F_G;
   }
+  if (ws.numUnitMovingPointForces > 0) addInMovingPointTension(s, tension, ws, forces);
+}
+
+void GeometryPath::addInMovingPointTension(const State& s, double tension,
+                                           const PathWorkspace& ws,
+                                           ForceAccumulator& forces) const {
   for (int k = 0; k < ws.numUnitMovingPointForces; ++k) {
     const PathMovingPointForce& unit = ws.unitMovingPointForces[k];
     points_[unit.point].addInMovingPointForces(s, tension * unit.f_B, forces.mobilityForces);

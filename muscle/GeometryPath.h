@@ -40,7 +40,7 @@ struct PathMovingPointForce {
 };
 
 struct PathWorkspace {
-  std::vector<int> active;  ///< indices of the active points, in order
+  std::vector<int> active;  ///< indices of the active points, in order (first numActive)
   int numActive = 0;
   double length = 0;        ///< of the active polyline
   /// What a unit tension applies (Position stage); consecutive entries on one
@@ -113,6 +113,9 @@ class GeometryPath {
                           PathWorkspace& ws) const;
   void addUnitPull(const MultibodyTree& tree, const State& s, int i, const Vec3& r_GS,
                    const Vec3& f_G, PathWorkspace& ws) const;
+  /// addInTensionOfActive's share through the moving points' own coordinates.
+  void addInMovingPointTension(const State& s, double tension, const PathWorkspace& ws,
+                               ForceAccumulator& forces) const;
   /// A non-rigid segment of a path of fixed points only, resolved once: its ends'
   /// bodies and locations in them, and the unit body forces their pulls join
   /// (indices into PathWorkspace::unitBodyForces, merged as addUnitPull merges

@@ -431,25 +431,28 @@ void Integrator::restoreStepStart() {
 
 // Helpers for the methods -------------------------------------------------------------
 
+// y = (q, u, z) and a State of this System have the same sizes: plain copies.
 void Integrator::readY(const State& s, Vector& y) const {
-  y.head(nq_) = s.getQ();
-  y.segment(nq_, nu_) = s.getU();
-  y.tail(nz_) = s.getZ();
+  double* out = y.data();
+  for (const Vector* part : {&s.getQ(), &s.getU(), &s.getZ()})
+    out = std::copy(part->data(), part->data() + part->size(), out);
 }
 
 void Integrator::writeY(State& s, double t, const Vector& y) const {
   s.setTime(t);
-  s.updQ() = y.head(nq_);
-  s.updU() = y.segment(nq_, nu_);
-  s.updZ() = y.tail(nz_);
+  const double* in = y.data();
+  for (Vector* part : {&s.updQ(), &s.updU(), &s.updZ()}) {
+    std::copy(in, in + part->size(), part->data());
+    in += part->size();
+  }
 }
 
 void Integrator::realizeDerivatives(Vector& ydot) {
   system_.realize(advanced_, Stage::Acceleration);
   ++stats_.derivativeEvaluations;
-  ydot.head(nq_) = advanced_.getQDot();
-  ydot.segment(nq_, nu_) = advanced_.getUDot();
-  ydot.tail(nz_) = advanced_.getZDot();
+  double* out = ydot.data();
+  for (const Vector* part : {&advanced_.getQDot(), &advanced_.getUDot(), &advanced_.getZDot()})
+    out = std::copy(part->data(), part->data() + part->size(), out);
   // A non-finite entry makes the sum non-finite (a sum that overflows records nothing).
   if (!nonFinite_.found && !std::isfinite(ydot.sum()))
     recordNonFinite(ydot, true, advanced_.getTime());

@@ -211,11 +211,6 @@ double GeometryPath::calcLength(const MultibodyTree& tree, const State& s,
   return calcLengthOfActive(ws);
 }
 
-double GeometryPath::calcLengthOfActive(const PathWorkspace& ws) const {
-  requireTwoActive(ws);
-  return ws.length;
-}
-
 double GeometryPath::calcLengtheningSpeed(const MultibodyTree& tree, const State& s,
                                           PathWorkspace& ws) const {
   s.requireStage(Stage::Velocity, "GeometryPath::calcLengtheningSpeed");

@@ -88,7 +88,10 @@ class GeometryPath {
   /// The same three from what findActivePoints left in ws at this State's q, so
   /// one evaluation finds the geometry once: dL/dt = -(sum F_G . V_GB + sum
   /// f_B . dp_BS/dt), minus the power of the unit tension's forces.
-  double calcLengthOfActive(const PathWorkspace& ws) const;
+  double calcLengthOfActive(const PathWorkspace& ws) const {
+    requireTwoActive(ws);
+    return ws.length;
+  }
   double calcLengtheningSpeedOfActive(const MultibodyTree& tree, const State& s,
                                       const PathWorkspace& ws) const;
   void addInTensionOfActive(const MultibodyTree& tree, const State& s, double tension,

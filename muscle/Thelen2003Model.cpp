@@ -417,16 +417,6 @@ void Thelen2003Model::calc(double activation, double fiberLength, double pathLen
   out.tendonStiffness = tendonStiffness(out.tendonStrain);
 }
 
-double Thelen2003Model::calcActivationRate(double u, double activation) const {
-  if (variant_ == Thelen2003Variant::Deprecated)
-    return (u - activation) /
-           (u >= activation ? p_.activationTimeConstant : p_.deactivationTimeConstant);
-  const double a = std::clamp(activation, p_.minimumActivation, 1.0);
-  const double tau = u > a ? p_.activationTimeConstant * (0.5 + 1.5 * a)
-                           : p_.deactivationTimeConstant / (0.5 + 1.5 * a);
-  return (u - a) / tau;
-}
-
 // --- Equilibrium -----------------------------------------------------------
 
 // The fiber's share of the path speed: the tendon takes vT = k_MT/(k_MT + k_T) vMT

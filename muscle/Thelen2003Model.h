@@ -27,6 +27,7 @@
 // Units: SI (m, m/s, N), angles in radians. Normalized: l~ = lM/lo, tendon
 // strain e = lT/ls - 1, v~ = vM / (Vmax lo) with Vmax = maxContractionVelocity
 // (Current) or Vmax(a) = Vmax0 + a (Vmax - Vmax0) for a < 1 (Deprecated).
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -205,5 +206,16 @@ class Thelen2003Model {
   bool pennated_ = false;
   double toeStrain_ = 0, toeForce_ = 0, linearStiffness_ = 0;  // tendon curve constants
 };
+
+// Inline: the muscle element calls it at every evaluation.
+inline double Thelen2003Model::calcActivationRate(double u, double activation) const {
+  if (variant_ == Thelen2003Variant::Deprecated)
+    return (u - activation) /
+           (u >= activation ? p_.activationTimeConstant : p_.deactivationTimeConstant);
+  const double a = std::clamp(activation, p_.minimumActivation, 1.0);
+  const double tau = u > a ? p_.activationTimeConstant * (0.5 + 1.5 * a)
+                           : p_.deactivationTimeConstant / (0.5 + 1.5 * a);
+  return (u - a) / tau;
+}
 
 }  // namespace sinew

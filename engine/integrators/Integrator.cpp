@@ -308,7 +308,7 @@ bool Integrator::tryStep(double t1, bool limited, bool& changed) {
   bool converged = true;
   // Nothing to project (no enabled constraint, no quaternion): the candidate and
   // its error stand as they are.
-  if (std::isfinite(err) && err <= std::pow(2.0, getErrorOrder()) * accuracy_ &&
+  if (std::isfinite(err) && err <= std::ldexp(1.0, getErrorOrder()) * accuracy_ &&
       !system_.getConstraints().isProjectionIdentity(advanced_)) {
     converged = project(advanced_, true, changed);
     // A projection that moved the candidate may also have trimmed the error

@@ -140,26 +140,16 @@ inline void GeometryPath::addUnitPull(const MultibodyTree& tree, const State& s,
         PathMovingPointForce{i, tree.expressGroundVectorInBody(s, body, f_G)};
 }
 
-// Ground's frame is G, so a point on it needs no rotation.
-inline Vec3 GeometryPath::calcFromBodyOriginInG(const std::vector<BodyPositionCache>& poses,
-                                                const State& s, int i) const {
-  const PathPoint& point = points_[i];
-  const Vec3 p_BS = point.calcLocationInBody(s);
-  return point.getBody() == kGround ? p_BS : poses[point.getBody()].X_GB.rotate(p_BS);
-}
-
 // A rigid segment only adds its length (see the header). Any other is located
 // in G and pulls its ends toward each other along its unit direction e.
 void GeometryPath::addNonRigidSegment(const MultibodyTree& tree, const State& s,
                                       const std::vector<BodyPositionCache>& poses, int a, int b,
                                       PathWorkspace& ws) const {
-  const Vec3 r_GA = calcFromBodyOriginInG(poses, s, a);
-  const Vec3 r_GB = calcFromBodyOriginInG(poses, s, b);
-  const BodyIndex A = points_[a].getBody(), B = points_[b].getBody();
-  // Ground's origin is G's: a point on it is located by r_GS alone.
-  const Vec3 p_GA = A == kGround ? r_GA : Vec3(poses[A].X_GB.p() + r_GA);
-  const Vec3 p_GB = B == kGround ? r_GB : Vec3(poses[B].X_GB.p() + r_GB);
-  const Vec3 d = p_GB - p_GA;
+  const Transform& X_GA = poses[points_[a].getBody()].X_GB;
+  const Transform& X_GB = poses[points_[b].getBody()].X_GB;
+  const Vec3 r_GA = X_GA.rotate(points_[a].calcLocationInBody(s));  // from A's origin
+  const Vec3 r_GB = X_GB.rotate(points_[b].calcLocationInBody(s));
+  const Vec3 d = (X_GB.p() + r_GB) - (X_GA.p() + r_GA);
   const double length = d.norm();
   ws.length += length;
   if (length == 0) return;  // coincident points: no direction, no force
@@ -180,14 +170,12 @@ void GeometryPath::addFixedSegments(const std::vector<BodyPositionCache>& poses,
     F_G.head<3>() += r_GS.cross(f_G);
     F_G.tail<3>() += f_G;
   };
-  // Ground's pose is the identity, so its points come out as calcFromBodyOriginInG
-  // and addNonRigidSegment locate them, without a branch.
+  // As addNonRigidSegment computes them.
   for (const FixedSegment& segment : fixedSegments_) {
     const Transform& X_GA = poses[segment.bodyA].X_GB;
     const Transform& X_GB = poses[segment.bodyB].X_GB;
     const Vec3 r_GA = X_GA.rotate(segment.p_AS), r_GB = X_GB.rotate(segment.p_BS);
-    const Vec3 p_GA = X_GA.p() + r_GA, p_GB = X_GB.p() + r_GB;
-    const Vec3 d = p_GB - p_GA;
+    const Vec3 d = (X_GB.p() + r_GB) - (X_GA.p() + r_GA);
     const double length = d.norm();
     ws.length += length;
     if (length == 0) continue;  // coincident points: no direction, no force

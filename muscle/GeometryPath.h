@@ -11,7 +11,8 @@
 // So only the other segments (those that cross between bodies, or end on a
 // moving point) are located in G; each evaluation reduces them, at Position,
 // to the spatial force a unit tension applies to each body the path touches
-// (ground excepted: it neither moves nor takes forces).
+// (ground excepted: it neither moves nor takes forces, so its entries would
+// only add zeros).
 // The lengthening speed is minus the power of those forces, and a tension T
 // applies T times them: nothing is recomputed per stage.
 //
@@ -106,9 +107,6 @@ class GeometryPath {
     if (ws.numActive < 2) throwTooFewActive(ws);
   }
   [[noreturn]] void throwTooFewActive(const PathWorkspace& ws) const;
-  /// Point i's location from its body's origin, expressed in G.
-  Vec3 calcFromBodyOriginInG(const std::vector<BodyPositionCache>& poses, const State& s,
-                             int i) const;
   /// The length of the segment from point a to point b (a < b) if it is rigid, else -1.
   double rigidSegmentLength(int a, int b) const;
   void addNonRigidSegment(const MultibodyTree& tree, const State& s,

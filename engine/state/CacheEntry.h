@@ -9,6 +9,8 @@ class CacheEntryBase {
  public:
   virtual ~CacheEntryBase() = default;
   virtual std::unique_ptr<CacheEntryBase> clone() const = 0;
+  /// Copies the value of `other`, an entry of the same type, into this one.
+  virtual void assign(const CacheEntryBase& other) = 0;
 };
 
 template <class T>
@@ -17,6 +19,9 @@ class CacheValue final : public CacheEntryBase {
   explicit CacheValue(T v) : value(std::move(v)) {}
   std::unique_ptr<CacheEntryBase> clone() const override {
     return std::make_unique<CacheValue<T>>(value);
+  }
+  void assign(const CacheEntryBase& other) override {
+    value = static_cast<const CacheValue<T>&>(other).value;
   }
   T value;
 };

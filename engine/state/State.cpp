@@ -86,10 +86,27 @@ State::State(const State& other)
 }
 
 State& State::operator=(const State& other) {
-  if (this != &other) {
+  if (this == &other) return *this;
+  if (!layout_ || layout_ != other.layout_) {  // another System's layout: a new copy
     State copy(other);
-    *this = std::move(copy);
+    return *this = std::move(copy);
   }
+  // The same layout, so the same sizes and cache entry types: copied in place.
+  systemId_ = other.systemId_;
+  time_ = other.time_;
+  q_ = other.q_;
+  u_ = other.u_;
+  z_ = other.z_;
+  instance_ = other.instance_;
+  discrete_ = other.discrete_;
+  qdot_ = other.qdot_;
+  udot_ = other.udot_;
+  zdot_ = other.zdot_;
+  for (size_t i = 0; i < cache_.size(); ++i) cache_[i]->assign(*other.cache_[i]);
+  cacheValid_ = other.cacheValid_;
+  validEntries_ = other.validEntries_;
+  numValidEntries_ = other.numValidEntries_;
+  stage_ = other.stage_;
   return *this;
 }
 

@@ -3,7 +3,8 @@
 // coordinates q, speeds u, auxiliary variables z, discrete variables, instance
 // parameters, and the realization cache. A State is made by its System, which
 // sizes everything once; afterwards nothing in it allocates. Copying a State
-// copies its variables and its cache; two States never share anything.
+// copies its variables and its cache; two States never share anything. Assigning
+// a State of the same System copies in place, allocating nothing.
 //
 // Setters back the stage up (guide 5.7.3): an instance parameter to Model,
 // time to Instance, q to Time, u to Position, z to Velocity, a discrete

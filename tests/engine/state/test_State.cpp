@@ -2,6 +2,7 @@
 // entries, and the error messages of its getters and setters.
 #include <doctest/doctest.h>
 
+#include "tests/engine/AllocationCounter.h"
 #include "tests/models/TestModels.h"
 
 using namespace sinew;
@@ -149,6 +150,40 @@ TEST_CASE("a copied state owns its cache") {
   const Vec3 pb = f.system->getTree().getBodyTransform(b, BodyIndex(2)).p();
   CHECK(pa.x() == doctest::Approx(-pb.x()));
   CHECK(std::abs(pa.x()) > 0.1);
+}
+
+TEST_CASE("assigning a state of the same system copies in place, allocating nothing") {
+  Fixture f;
+  State a = f.system->makeState();
+  a.updQ()[0] = 0.3;
+  a.updZ()[f.holder->z] = 0.7;
+  a.setInstanceParameter(f.holder->instance, 3.0);
+  a.updDiscreteVariable(f.holder->discrete)[0] = 4.0;
+  f.system->realize(a, Stage::Acceleration);
+  State b = f.system->makeState();  // at its defaults, Model stage
+  startCountingAllocations();
+  b = a;
+  CHECK(stopCountingAllocations() == 0);
+  CHECK(b.getStage() == Stage::Acceleration);
+  CHECK(b.getQ() == a.getQ());
+  CHECK(b.getZ()[f.holder->z] == 0.7);
+  CHECK(b.getInstanceParameter(f.holder->instance) == 3.0);
+  CHECK(b.getDiscreteVariable(f.holder->discrete)[0] == 4.0);
+  CHECK(b.getUDot() == a.getUDot());
+  CHECK(b.isCacheEntryValid(0) == a.isCacheEntryValid(0));
+  // Still two States: changing one leaves the other's variables and cache alone.
+  const Vector udot = a.getUDot();
+  b.updQ()[0] = -0.3;
+  f.system->realize(b, Stage::Acceleration);
+  CHECK(a.getQ()[0] == 0.3);
+  CHECK(a.getUDot() == udot);
+  CHECK(b.getUDot()[0] == doctest::Approx(-udot[0]));
+  // A State of another system is copied whole.
+  Fixture other;
+  State c = other.system->makeState();
+  c = a;
+  CHECK(c.systemId() == a.systemId());
+  CHECK(c.getUDot() == a.getUDot());
 }
 
 TEST_CASE("discrete variables must invalidate Instance or later") {

@@ -1,5 +1,6 @@
 #include "muscle/GeometryPath.h"
 
+#include <algorithm>
 #include <sstream>
 #include <stdexcept>
 
@@ -38,6 +39,26 @@ GeometryPath::GeometryPath(const MultibodyTree& tree, std::vector<PathPoint> poi
   }
   for (const PathPoint& point : points_)
     hasConditionalPoints_ |= point.getKind() == PathPoint::Kind::Conditional;
+  allFixed_ = std::all_of(points_.begin(), points_.end(), [](const PathPoint& point) {
+    return point.getKind() == PathPoint::Kind::Fixed;
+  });
+  if (allFixed_) resolveFixedSegments();
+}
+
+void GeometryPath::resolveFixedSegments() {
+  const auto unitForceOf = [&](BodyIndex body) {
+    if (body == kGround) return -1;
+    if (fixedUnitForceBodies_.empty() || fixedUnitForceBodies_.back() != body)
+      fixedUnitForceBodies_.push_back(body);
+    return static_cast<int>(fixedUnitForceBodies_.size()) - 1;
+  };
+  for (const auto& [a, b] : nonRigidSegments_) {
+    FixedSegment segment{points_[a].getBody(), points_[b].getBody(),
+                         points_[a].getFixedLocationInBody(), points_[b].getFixedLocationInBody()};
+    segment.forceA = unitForceOf(segment.bodyA);
+    segment.forceB = unitForceOf(segment.bodyB);
+    fixedSegments_.push_back(segment);
+  }
 }
 
 void GeometryPath::resolveCoordinates(const MultibodyTree& tree) {
@@ -51,6 +72,9 @@ PathWorkspace GeometryPath::makeWorkspace(const MultibodyTree& tree) const {
 PathWorkspace GeometryPath::makeWorkspace(int numBodies, int nu) const {
   PathWorkspace ws;
   ws.active.assign(points_.size(), -1);
+  // Without conditional points every point is active at every State.
+  if (!hasConditionalPoints_)
+    for (int i = 0; i < getNumPoints(); ++i) ws.active[i] = i;
   // Each segment pulls at both ends: at most two entries per point.
   ws.unitBodyForces.assign(2 * points_.size(), PathBodyForce{});
   ws.unitMovingPointForces.assign(2 * points_.size(), PathMovingPointForce{});
@@ -66,11 +90,14 @@ void GeometryPath::findActivePoints(const MultibodyTree& tree, const State& s,
               "make the workspace with this path's makeWorkspace()");
   ws.numUnitBodyForces = 0;
   ws.numUnitMovingPointForces = 0;
+  const std::vector<BodyPositionCache>& poses = tree.getCache(s).position;
   if (!hasConditionalPoints_) {
-    ws.numActive = getNumPoints();
-    for (int i = 0; i < ws.numActive; ++i) ws.active[i] = i;
+    ws.numActive = getNumPoints();  // ws.active lists them all since makeWorkspace()
     ws.length = rigidLength_;
-    for (const auto& [a, b] : nonRigidSegments_) addNonRigidSegment(tree, s, a, b, ws);
+    if (allFixed_)
+      addFixedSegments(poses, ws);
+    else
+      for (const auto& [a, b] : nonRigidSegments_) addNonRigidSegment(tree, s, poses, a, b, ws);
     return;
   }
   ws.numActive = 0;
@@ -83,7 +110,7 @@ void GeometryPath::findActivePoints(const MultibodyTree& tree, const State& s,
     if (rigid >= 0)
       ws.length += rigid;
     else
-      addNonRigidSegment(tree, s, a, b, ws);
+      addNonRigidSegment(tree, s, poses, a, b, ws);
   }
 }
 
@@ -92,20 +119,22 @@ double GeometryPath::rigidSegmentLength(int a, int b) const {
 }
 
 // The pull f_G at point i (r_GS from its body's origin, in G) joins its body's
-// spatial force, and a moving point's own entry.
+// spatial force (unless the body is ground), and a moving point's own entry.
 inline void GeometryPath::addUnitPull(const MultibodyTree& tree, const State& s, int i,
                                       const Vec3& r_GS, const Vec3& f_G,
                                       PathWorkspace& ws) const {
   const PathPoint& point = points_[i];
   const BodyIndex body = point.getBody();
-  if (ws.numUnitBodyForces == 0 || ws.unitBodyForces[ws.numUnitBodyForces - 1].body != body) {
-    PathBodyForce& added = ws.unitBodyForces[ws.numUnitBodyForces++];
-    added.body = body;
-    added.F_G.setZero();
+  if (body != kGround) {
+    if (ws.numUnitBodyForces == 0 || ws.unitBodyForces[ws.numUnitBodyForces - 1].body != body) {
+      PathBodyForce& added = ws.unitBodyForces[ws.numUnitBodyForces++];
+      added.body = body;
+      added.F_G.setZero();
+    }
+    SpatialVec& F_G = ws.unitBodyForces[ws.numUnitBodyForces - 1].F_G;
+    F_G.head<3>() += r_GS.cross(f_G);
+    F_G.tail<3>() += f_G;
   }
-  SpatialVec& F_G = ws.unitBodyForces[ws.numUnitBodyForces - 1].F_G;
-  F_G.head<3>() += r_GS.cross(f_G);
-  F_G.tail<3>() += f_G;
   if (point.getKind() == PathPoint::Kind::Moving)
     ws.unitMovingPointForces[ws.numUnitMovingPointForces++] =
         PathMovingPointForce{i, tree.expressGroundVectorInBody(s, body, f_G)};
@@ -113,9 +142,9 @@ inline void GeometryPath::addUnitPull(const MultibodyTree& tree, const State& s,
 
 // A rigid segment only adds its length (see the header). Any other is located
 // in G and pulls its ends toward each other along its unit direction e.
-void GeometryPath::addNonRigidSegment(const MultibodyTree& tree, const State& s, int a, int b,
+void GeometryPath::addNonRigidSegment(const MultibodyTree& tree, const State& s,
+                                      const std::vector<BodyPositionCache>& poses, int a, int b,
                                       PathWorkspace& ws) const {
-  const std::vector<BodyPositionCache>& poses = tree.getCache(s).position;
   const Transform& X_GA = poses[points_[a].getBody()].X_GB;
   const Transform& X_GB = poses[points_[b].getBody()].X_GB;
   const Vec3 r_GA = X_GA.rotate(points_[a].calcLocationInBody(s));  // from A's origin
@@ -129,8 +158,34 @@ void GeometryPath::addNonRigidSegment(const MultibodyTree& tree, const State& s,
   addUnitPull(tree, s, b, r_GB, -e, ws);
 }
 
-void GeometryPath::requireTwoActive(const PathWorkspace& ws) const {
-  if (ws.numActive >= 2) return;
+void GeometryPath::addFixedSegments(const std::vector<BodyPositionCache>& poses,
+                                    PathWorkspace& ws) const {
+  ws.numUnitBodyForces = static_cast<int>(fixedUnitForceBodies_.size());
+  for (int k = 0; k < ws.numUnitBodyForces; ++k) {
+    ws.unitBodyForces[k].body = fixedUnitForceBodies_[k];
+    ws.unitBodyForces[k].F_G.setZero();
+  }
+  const auto pull = [&](int k, const Vec3& r_GS, const Vec3& f_G) {
+    SpatialVec& F_G = ws.unitBodyForces[k].F_G;
+    F_G.head<3>() += r_GS.cross(f_G);
+    F_G.tail<3>() += f_G;
+  };
+  // As addNonRigidSegment computes them.
+  for (const FixedSegment& segment : fixedSegments_) {
+    const Transform& X_GA = poses[segment.bodyA].X_GB;
+    const Transform& X_GB = poses[segment.bodyB].X_GB;
+    const Vec3 r_GA = X_GA.rotate(segment.p_AS), r_GB = X_GB.rotate(segment.p_BS);
+    const Vec3 d = (X_GB.p() + r_GB) - (X_GA.p() + r_GA);
+    const double length = d.norm();
+    ws.length += length;
+    if (length == 0) continue;  // coincident points: no direction, no force
+    const Vec3 e = d / length;
+    if (segment.forceA >= 0) pull(segment.forceA, r_GA, e);
+    if (segment.forceB >= 0) pull(segment.forceB, r_GB, -e);
+  }
+}
+
+void GeometryPath::throwTooFewActive(const PathWorkspace& ws) const {
   std::ostringstream out;
   out << "GeometryPath '" << name_ << "': a path needs at least two active points; got "
       << ws.numActive << " of " << getNumPoints() << "; check the ConditionalPathPoint ranges";
@@ -142,11 +197,6 @@ double GeometryPath::calcLength(const MultibodyTree& tree, const State& s,
   s.requireStage(Stage::Position, "GeometryPath::calcLength");
   findActivePoints(tree, s, ws);
   return calcLengthOfActive(ws);
-}
-
-double GeometryPath::calcLengthOfActive(const PathWorkspace& ws) const {
-  requireTwoActive(ws);
-  return ws.length;
 }
 
 double GeometryPath::calcLengtheningSpeed(const MultibodyTree& tree, const State& s,
@@ -187,6 +237,12 @@ void GeometryPath::addInTensionOfActive(const MultibodyTree&, const State& s,
     const PathBodyForce& unit = ws.unitBodyForces[k];
     forces.bodyForces_G[unit.body] += tension * unit.F_G;
   }
+  if (ws.numUnitMovingPointForces > 0) addInMovingPointTension(s, tension, ws, forces);
+}
+
+void GeometryPath::addInMovingPointTension(const State& s, double tension,
+                                           const PathWorkspace& ws,
+                                           ForceAccumulator& forces) const {
   for (int k = 0; k < ws.numUnitMovingPointForces; ++k) {
     const PathMovingPointForce& unit = ws.unitMovingPointForces[k];
     points_[unit.point].addInMovingPointForces(s, tension * unit.f_B, forces.mobilityForces);

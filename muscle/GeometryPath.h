@@ -10,7 +10,9 @@
 // the line joining them, have no net force or moment on that body, nor power.
 // So only the other segments (those that cross between bodies, or end on a
 // moving point) are located in G; each evaluation reduces them, at Position,
-// to the spatial force a unit tension applies to each body the path touches.
+// to the spatial force a unit tension applies to each body the path touches
+// (ground excepted: it neither moves nor takes forces, so its entries would
+// only add zeros).
 // The lengthening speed is minus the power of those forces, and a tension T
 // applies T times them: nothing is recomputed per stage.
 //
@@ -24,8 +26,8 @@
 
 namespace sinew {
 
-/// The spatial force a unit tension applies to one body through the ends of
-/// the path's non-rigid segments on it: sum of [r_GS x f_GS; f_GS], about Bo, in G.
+/// The spatial force a unit tension applies to one body (not ground) through the
+/// ends of the path's non-rigid segments on it: sum of [r_GS x f_GS; f_GS], about Bo, in G.
 struct PathBodyForce {
   BodyIndex body;
   SpatialVec F_G = SpatialVec::Zero();
@@ -39,11 +41,11 @@ struct PathMovingPointForce {
 };
 
 struct PathWorkspace {
-  std::vector<int> active;  ///< indices of the active points, in order
+  std::vector<int> active;  ///< indices of the active points, in order (first numActive)
   int numActive = 0;
   double length = 0;        ///< of the active polyline
   /// What a unit tension applies (Position stage); consecutive entries on one
-  /// body are merged.
+  /// body are merged, ground has none.
   std::vector<PathBodyForce> unitBodyForces;
   int numUnitBodyForces = 0;
   std::vector<PathMovingPointForce> unitMovingPointForces;
@@ -87,7 +89,10 @@ class GeometryPath {
   /// The same three from what findActivePoints left in ws at this State's q, so
   /// one evaluation finds the geometry once: dL/dt = -(sum F_G . V_GB + sum
   /// f_B . dp_BS/dt), minus the power of the unit tension's forces.
-  double calcLengthOfActive(const PathWorkspace& ws) const;
+  double calcLengthOfActive(const PathWorkspace& ws) const {
+    requireTwoActive(ws);
+    return ws.length;
+  }
   double calcLengtheningSpeedOfActive(const MultibodyTree& tree, const State& s,
                                       const PathWorkspace& ws) const;
   void addInTensionOfActive(const MultibodyTree& tree, const State& s, double tension,
@@ -98,13 +103,33 @@ class GeometryPath {
                                PathWorkspace& ws) const;
 
  private:
-  void requireTwoActive(const PathWorkspace& ws) const;
+  void requireTwoActive(const PathWorkspace& ws) const {
+    if (ws.numActive < 2) throwTooFewActive(ws);
+  }
+  [[noreturn]] void throwTooFewActive(const PathWorkspace& ws) const;
   /// The length of the segment from point a to point b (a < b) if it is rigid, else -1.
   double rigidSegmentLength(int a, int b) const;
-  void addNonRigidSegment(const MultibodyTree& tree, const State& s, int a, int b,
+  void addNonRigidSegment(const MultibodyTree& tree, const State& s,
+                          const std::vector<BodyPositionCache>& poses, int a, int b,
                           PathWorkspace& ws) const;
   void addUnitPull(const MultibodyTree& tree, const State& s, int i, const Vec3& r_GS,
                    const Vec3& f_G, PathWorkspace& ws) const;
+  /// addInTensionOfActive's share through the moving points' own coordinates.
+  void addInMovingPointTension(const State& s, double tension, const PathWorkspace& ws,
+                               ForceAccumulator& forces) const;
+  /// A non-rigid segment of a path of fixed points only, resolved once: its ends'
+  /// bodies and locations in them, and the unit body forces their pulls join
+  /// (indices into PathWorkspace::unitBodyForces, merged as addUnitPull merges
+  /// them; -1 on ground).
+  struct FixedSegment {
+    BodyIndex bodyA, bodyB;
+    Vec3 p_AS, p_BS;
+    int forceA = -1, forceB = -1;
+  };
+  void resolveFixedSegments();
+  /// addNonRigidSegment for every segment of an all-fixed path, without looking
+  /// at its points.
+  void addFixedSegments(const std::vector<BodyPositionCache>& poses, PathWorkspace& ws) const;
 
   std::string name_;
   std::vector<PathPoint> points_;
@@ -114,6 +139,10 @@ class GeometryPath {
   bool hasConditionalPoints_ = false;
   double rigidLength_ = 0;
   std::vector<std::pair<int, int>> nonRigidSegments_;
+  // When every point is fixed, the same segments resolved (the common case).
+  bool allFixed_ = false;
+  std::vector<FixedSegment> fixedSegments_;
+  std::vector<BodyIndex> fixedUnitForceBodies_;  ///< of the unit body forces, in order
 };
 
 }  // namespace sinew

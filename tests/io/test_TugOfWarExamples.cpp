@@ -33,10 +33,6 @@ namespace {
 /// The exercises; each has a program (8, the complete one, is `tug_of_war`).
 const int kExercises[] = {1, 2, 3, 4, 5, 6, 7, 8};
 
-double accuracyOf(int exercise) {
-  return exercise == 8 ? tow::kCompleteAccuracy : tow::kIntegratorAccuracy;
-}
-
 /// The model of an exercise as the program builds it, after initSystem() (and the
 /// muscles' equilibrium), with the state it starts from.
 struct BuiltModel {
@@ -55,6 +51,11 @@ BuiltModel buildModel(int exercise) {
 #ifdef SINEW_TUG_OF_WAR_BIN_DIR  // the examples are built (SINEW_BUILD_EXAMPLES)
 
 namespace {
+
+/// The accuracy each program integrates at (8 is the complete model's).
+double accuracyOf(int exercise) {
+  return exercise == 8 ? tow::kCompleteAccuracy : tow::kIntegratorAccuracy;
+}
 
 /// The files each program writes.
 std::vector<std::string> outputsOf(int exercise) {

@@ -17,6 +17,13 @@ constexpr double kHysteresisHigh = 1.2;
 // The default first step: Simbody's default system time scale (0.1 s) / 10.
 constexpr double kDefaultInitialStep = 0.01;
 
+// y = (a, b, c), three State vectors one after another (plain copies: y has their sizes).
+void concatenate(const Vector& a, const Vector& b, const Vector& c, Vector& y) {
+  double* out = y.data();
+  for (const Vector* part : {&a, &b, &c})
+    out = std::copy(part->data(), part->data() + part->size(), out);
+}
+
 std::string formatNumber(double x) {
   std::ostringstream out;
   out << std::setprecision(12) << x;
@@ -433,9 +440,7 @@ void Integrator::restoreStepStart() {
 
 // y = (q, u, z) and a State of this System have the same sizes: plain copies.
 void Integrator::readY(const State& s, Vector& y) const {
-  double* out = y.data();
-  for (const Vector* part : {&s.getQ(), &s.getU(), &s.getZ()})
-    out = std::copy(part->data(), part->data() + part->size(), out);
+  concatenate(s.getQ(), s.getU(), s.getZ(), y);
 }
 
 void Integrator::writeY(State& s, double t, const Vector& y) const {
@@ -450,9 +455,7 @@ void Integrator::writeY(State& s, double t, const Vector& y) const {
 void Integrator::realizeDerivatives(Vector& ydot) {
   system_.realize(advanced_, Stage::Acceleration);
   ++stats_.derivativeEvaluations;
-  double* out = ydot.data();
-  for (const Vector* part : {&advanced_.getQDot(), &advanced_.getUDot(), &advanced_.getZDot()})
-    out = std::copy(part->data(), part->data() + part->size(), out);
+  concatenate(advanced_.getQDot(), advanced_.getUDot(), advanced_.getZDot(), ydot);
   // A non-finite entry makes the sum non-finite (a sum that overflows records nothing).
   if (!nonFinite_.found && !std::isfinite(ydot.sum()))
     recordNonFinite(ydot, true, advanced_.getTime());

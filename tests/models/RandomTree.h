@@ -68,20 +68,30 @@ inline MassProperties randomMassProperties(std::mt19937& rng) {
   return MassProperties(mass, randomVec3(rng, 0.3), box.reexpress(randomRotation(rng)));
 }
 
+/// Body i on `parent` with the given mobilizer, random frames and mass properties;
+/// X_BM's offset is drawn only when M need not sit at the body origin.
+inline BodySpec randomBody(std::mt19937& rng, int i, int parent, Mobilizer mobilizer,
+                           bool MAtBodyOrigin) {
+  BodySpec b;
+  b.name = "body" + std::to_string(i);
+  b.parent = parent;
+  b.mobilizer = std::move(mobilizer);
+  b.X_PF = Transform(randomRotation(rng), randomVec3(rng, 0.5));
+  b.X_BM = MAtBodyOrigin ? Transform(randomRotation(rng), Vec3::Zero())
+                         : Transform(randomRotation(rng), randomVec3(rng, 0.5));
+  b.massProperties = randomMassProperties(rng);
+  return b;
+}
+
 /// n bodies; body i gets kind (i + seed) mod kinds and a random earlier parent.
 inline ModelSpec randomMixedTree(unsigned seed, int n) {
   std::mt19937 rng(seed);
   ModelSpec spec;
   spec.name = "random" + std::to_string(seed);
   for (int i = 1; i <= n; ++i) {
-    BodySpec b;
-    b.name = "body" + std::to_string(i);
-    b.parent = std::uniform_int_distribution<int>(0, i - 1)(rng);
-    b.mobilizer = mobilizerOfKind(static_cast<int>((i + seed) % kNumMobilizerKinds));
-    b.X_PF = Transform(randomRotation(rng), randomVec3(rng, 0.5));
-    b.X_BM = Transform(randomRotation(rng), randomVec3(rng, 0.5));
-    b.massProperties = randomMassProperties(rng);
-    spec.bodies.push_back(b);
+    const int parent = std::uniform_int_distribution<int>(0, i - 1)(rng);
+    spec.bodies.push_back(randomBody(
+        rng, i, parent, mobilizerOfKind(static_cast<int>((i + seed) % kNumMobilizerKinds)), false));
   }
   return spec;
 }
@@ -95,16 +105,13 @@ inline ModelSpec weldedBaseTree(unsigned seed, int n) {
   ModelSpec spec;
   spec.name = "weldedBase" + std::to_string(seed);
   for (int i = 1; i <= n; ++i) {
-    BodySpec b;
-    b.name = "body" + std::to_string(i);
     const bool welded = i <= 2;
-    b.parent = welded ? i - 1 : std::uniform_int_distribution<int>(1, i - 1)(rng);
-    b.mobilizer = welded ? WeldMobilizer{}
-                         : mobilizerOfKind(static_cast<int>((i + seed) % kNumMobilizerKinds));
-    b.X_PF = Transform(randomRotation(rng), randomVec3(rng, 0.5));
-    b.X_BM = Transform(randomRotation(rng), Vec3::Zero());
-    b.massProperties = randomMassProperties(rng);
-    spec.bodies.push_back(b);
+    const int parent = welded ? i - 1 : std::uniform_int_distribution<int>(1, i - 1)(rng);
+    spec.bodies.push_back(randomBody(
+        rng, i, parent,
+        welded ? Mobilizer(WeldMobilizer{})
+               : mobilizerOfKind(static_cast<int>((i + seed) % kNumMobilizerKinds)),
+        true));
   }
   return spec;
 }

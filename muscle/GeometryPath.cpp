@@ -16,6 +16,22 @@ double rigidLength(const PathPoint& a, const PathPoint& b) {
   return rigid ? (b.getFixedLocationInBody() - a.getFixedLocationInBody()).norm() : -1.0;
 }
 
+/// A segment from S on body A to S' on body B, located in G: its ends from their
+/// bodies' origins, and the vector d from its start to its end and d's length.
+struct SegmentInG {
+  Vec3 r_GA, r_GB, d;
+  double length;
+};
+inline SegmentInG locateSegment(const Transform& X_GA, const Vec3& p_AS, const Transform& X_GB,
+                                const Vec3& p_BS) {
+  SegmentInG g;
+  g.r_GA = X_GA.rotate(p_AS);
+  g.r_GB = X_GB.rotate(p_BS);
+  g.d = (X_GB.p() + g.r_GB) - (X_GA.p() + g.r_GA);
+  g.length = g.d.norm();
+  return g;
+}
+
 }  // namespace
 
 GeometryPath::GeometryPath(const MultibodyTree& tree, std::vector<PathPoint> points,
@@ -145,17 +161,14 @@ inline void GeometryPath::addUnitPull(const MultibodyTree& tree, const State& s,
 void GeometryPath::addNonRigidSegment(const MultibodyTree& tree, const State& s,
                                       const std::vector<BodyPositionCache>& poses, int a, int b,
                                       PathWorkspace& ws) const {
-  const Transform& X_GA = poses[points_[a].getBody()].X_GB;
-  const Transform& X_GB = poses[points_[b].getBody()].X_GB;
-  const Vec3 r_GA = X_GA.rotate(points_[a].calcLocationInBody(s));  // from A's origin
-  const Vec3 r_GB = X_GB.rotate(points_[b].calcLocationInBody(s));
-  const Vec3 d = (X_GB.p() + r_GB) - (X_GA.p() + r_GA);
-  const double length = d.norm();
-  ws.length += length;
-  if (length == 0) return;  // coincident points: no direction, no force
-  const Vec3 e = d / length;
-  addUnitPull(tree, s, a, r_GA, e, ws);
-  addUnitPull(tree, s, b, r_GB, -e, ws);
+  const SegmentInG g =
+      locateSegment(poses[points_[a].getBody()].X_GB, points_[a].calcLocationInBody(s),
+                    poses[points_[b].getBody()].X_GB, points_[b].calcLocationInBody(s));
+  ws.length += g.length;
+  if (g.length == 0) return;  // coincident points: no direction, no force
+  const Vec3 e = g.d / g.length;
+  addUnitPull(tree, s, a, g.r_GA, e, ws);
+  addUnitPull(tree, s, b, g.r_GB, -e, ws);
 }
 
 void GeometryPath::addFixedSegments(const std::vector<BodyPositionCache>& poses,
@@ -170,18 +183,14 @@ void GeometryPath::addFixedSegments(const std::vector<BodyPositionCache>& poses,
     F_G.head<3>() += r_GS.cross(f_G);
     F_G.tail<3>() += f_G;
   };
-  // As addNonRigidSegment computes them.
   for (const FixedSegment& segment : fixedSegments_) {
-    const Transform& X_GA = poses[segment.bodyA].X_GB;
-    const Transform& X_GB = poses[segment.bodyB].X_GB;
-    const Vec3 r_GA = X_GA.rotate(segment.p_AS), r_GB = X_GB.rotate(segment.p_BS);
-    const Vec3 d = (X_GB.p() + r_GB) - (X_GA.p() + r_GA);
-    const double length = d.norm();
-    ws.length += length;
-    if (length == 0) continue;  // coincident points: no direction, no force
-    const Vec3 e = d / length;
-    if (segment.forceA >= 0) pull(segment.forceA, r_GA, e);
-    if (segment.forceB >= 0) pull(segment.forceB, r_GB, -e);
+    const SegmentInG g = locateSegment(poses[segment.bodyA].X_GB, segment.p_AS,
+                                       poses[segment.bodyB].X_GB, segment.p_BS);
+    ws.length += g.length;
+    if (g.length == 0) continue;  // coincident points: no direction, no force
+    const Vec3 e = g.d / g.length;
+    if (segment.forceA >= 0) pull(segment.forceA, g.r_GA, e);
+    if (segment.forceB >= 0) pull(segment.forceB, g.r_GB, -e);
   }
 }
 

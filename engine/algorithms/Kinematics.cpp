@@ -102,13 +102,36 @@ SINEW_ALWAYS_INLINE void placeBody(const Mob& mob, const Body& body, const Rotat
   rotateInertiaToGround(body, R_GB, out.M_Bo_G.I_O);
 }
 
+// A Pin about Bo on a parent welded to Ground: R_GB from its linear form in q,
+// the origin and the axis as finalize() found them.
+template <class FixedPin>
+SINEW_ALWAYS_INLINE void placePinOnFixedParent(const FixedPin& pin, const Body& body,
+                                               const double* qb,
+                                               const BodyPositionCache& parent,
+                                               BodyPositionCache& out) {
+  out.X_GB = Transform(pin.R_GB.at(sinCos(qb[0])), pin.p_GB);
+  out.p_PoBo_G = pin.p_GB - parent.X_GB.p();
+  out.p_PoMo_G = out.p_PoBo_G;
+  out.p_MoBo_G.setZero();
+  out.H_GB.col(0).head<3>() = pin.h_G;
+  out.H_GB.col(0).tail<3>().setZero();
+  const Mat33& R_GB = out.X_GB.R().matrix();
+  out.M_Bo_G.mass = body.massProperties.mass;
+  out.M_Bo_G.c = mul(R_GB, body.massProperties.p_BBc);
+  rotateInertiaToGround(body, R_GB, out.M_Bo_G.I_O);
+}
+
 // X_GF = X_GP X_PF is composed only as far as X_PF needs (identity, a pure
 // translation, or general); placeBody does the rest. Flattened, so that the
 // kind's X_GM comes back in registers, not through memory.
-template <class Mob>
-[[gnu::flatten]] void positionKernel(const Mob& mob, const Body& body, bool X_PFIsTranslation, const double* q,
-                    const BodyPositionCache& parent, BodyPositionCache& out) {
+template <class Mob, class FixedPin>
+[[gnu::flatten]] void positionKernel(const Mob& mob, const Body& body, bool X_PFIsTranslation,
+                                     const FixedPin* pinOnFixedParent, const double* q,
+                                     const BodyPositionCache& parent, BodyPositionCache& out) {
   const double* qb = q + body.qStart;
+  if constexpr (std::is_same_v<Mob, PinMobilizer>) {
+    if (pinOnFixedParent) return placePinOnFixedParent(*pinOnFixedParent, body, qb, parent, out);
+  }
   const Rotation& R_GP = parent.X_GB.R();
   if (body.X_PFIsIdentity)
     placeBody(mob, body, R_GP, Vec3::Zero(), qb, parent, out);
@@ -128,9 +151,16 @@ SINEW_ALWAYS_INLINE void setGyroscopicForce(const SpatialInertia& M, const Vec3&
 
 // A Pin turning about Bo (M's origin at Bo): H = [h; 0], so V_GB = [w_P + h u;
 // v_P + w_P x p_PoBo] and a_B = [w_P x h u; w_P x (w_P x p_PoBo)].
+// On a parent welded to Ground (w_P = v_P = 0): V_GB = [h u; 0] and a_B = 0.
 void pinVelocityKernel(const Body& body, const double* u, const BodyPositionCache& pc,
                        const BodyVelocityCache& parent, BodyVelocityCache& out) {
   const Vec3 w_FM = u[body.uStart] * pc.H_GB.col(0).head<3>();
+  if (body.parentFixedToGround) {
+    out.V_GB.head<3>() = w_FM;
+    out.V_GB.tail<3>().setZero();
+    out.coriolis_G.setZero();
+    return setGyroscopicForce(pc.M_Bo_G, w_FM, out);
+  }
   const Vec3 w_P = parent.V_GB.head<3>();
   const Vec3 w_B = w_P + w_FM;
   const Vec3 w_PxP = w_P.cross(pc.p_PoBo_G);
@@ -202,7 +232,12 @@ void MultibodyTree::realizePosition(const State& s) const {
   // pose, no velocity) and no pass writes them.
   forEachBodyBaseToTip([&](const auto& mob, int b) {
     const Body& body = bodies_[b];
-    positionKernel(mob, body, X_PFIsTranslation_[b], q, c.position[body.parent], c.position[b]);
+    const PinOnFixedParent* pin = nullptr;
+    if constexpr (std::is_same_v<std::decay_t<decltype(mob)>, PinMobilizer>)
+      if (body.parentFixedToGround && pinOnFixedParentOf_[b] >= 0)
+        pin = &pinsOnFixedParent_[pinOnFixedParentOf_[b]];
+    positionKernel(mob, body, X_PFIsTranslation_[b], pin, q, c.position[body.parent],
+                   c.position[b]);
   });
 }
 

@@ -86,6 +86,34 @@ class Rotation {
   Mat33 m_;
 
   friend class Transform;
+  friend class RotationAboutZTerms;
+};
+
+/// R_AC(angle) = R_AB R(Z, angle) R_BC for fixed R_AB and R_BC, in its linear
+/// form K0 + cos(angle) K1 + sin(angle) K2: with a_k the columns of R_AB and b_k
+/// the rows of R_BC, K0 = a_2 b_2^T, K1 = a_0 b_0^T + a_1 b_1^T and
+/// K2 = a_1 b_0^T - a_0 b_1^T. 18 multiplications per angle instead of the 66
+/// of two products (a Pin whose frames F and M are both fixed in A and C).
+class RotationAboutZTerms {
+ public:
+  RotationAboutZTerms() = default;
+  RotationAboutZTerms(const Rotation& R_AB, const Rotation& R_BC) {
+    const Mat33& A = R_AB.matrix();
+    const Mat33& B = R_BC.matrix();
+    K0_ = A.col(2) * B.row(2);
+    K1_ = A.col(0) * B.row(0) + A.col(1) * B.row(1);
+    K2_ = A.col(1) * B.row(0) - A.col(0) * B.row(1);
+  }
+  Rotation at(const SinCos& angle) const {
+    Mat33 m;
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 3; ++i)
+        m(i, j) = K0_(i, j) + angle.cos * K1_(i, j) + angle.sin * K2_(i, j);
+    return Rotation(m, Rotation::Trusted{});
+  }
+
+ private:
+  Mat33 K0_ = Mat33::Zero(), K1_ = Mat33::Zero(), K2_ = Mat33::Zero();
 };
 
 }  // namespace sinew

@@ -170,22 +170,12 @@ const DiscreteVariableInfo& State::getDiscreteVariableInfo(int i) const {
   return layout_->discrete[i];
 }
 
-bool State::isCacheEntryValid(int i) const {
-  return cacheValid_[checkedCacheIndex(i)] != 0 && stage_ >= layout_->cache[i].dependsOn;
-}
-
-void State::markCacheEntryValid(int i) const {
-  const CacheEntryInfo& info = layout_->cache[checkedCacheIndex(i)];
-  if (stage_ < info.dependsOn) {
-    std::ostringstream out;
-    out << "State::markCacheEntryValid: cache entry '" << info.name << "' depends on stage "
-        << stageName(info.dependsOn) << " but the state is at " << stageName(stage_)
-        << "; realize to " << stageName(info.dependsOn) << " before computing it";
-    throw std::logic_error(out.str());
-  }
-  if (cacheValid_[i]) return;
-  cacheValid_[i] = 1;
-  validEntries_[numValidEntries_++] = i;
+void State::throwMarkedTooEarly(const CacheEntryInfo& info) const {
+  std::ostringstream out;
+  out << "State::markCacheEntryValid: cache entry '" << info.name << "' depends on stage "
+      << stageName(info.dependsOn) << " but the state is at " << stageName(stage_)
+      << "; realize to " << stageName(info.dependsOn) << " before computing it";
+  throw std::logic_error(out.str());
 }
 
 void State::backUpTo(Stage s) const {

@@ -115,8 +115,16 @@ class State {
   const T& getCacheEntry(CacheIndex<T> i) const { return updCacheEntry(i); }
   /// A lazily evaluated entry is valid once marked, until the state backs up
   /// below its dependsOn stage.
-  bool isCacheEntryValid(int i) const;
-  void markCacheEntryValid(int i) const;
+  bool isCacheEntryValid(int i) const {
+    return cacheValid_[checkedCacheIndex(i)] != 0 && stage_ >= layout_->cache[i].dependsOn;
+  }
+  void markCacheEntryValid(int i) const {
+    const CacheEntryInfo& info = layout_->cache[checkedCacheIndex(i)];
+    if (stage_ < info.dependsOn) throwMarkedTooEarly(info);
+    if (cacheValid_[i]) return;
+    cacheValid_[i] = 1;
+    validEntries_[numValidEntries_++] = i;
+  }
   template <class T>
   bool isCacheEntryValid(CacheIndex<T> i) const { return isCacheEntryValid(i.index); }
   template <class T>
@@ -139,6 +147,7 @@ class State {
   [[noreturn]] void throwBadCacheIndex(int i) const;
   [[noreturn]] void throwBadIndex(const char* caller, int i) const;
   [[noreturn]] void throwStageError(Stage required, const char* caller) const;
+  [[noreturn]] void throwMarkedTooEarly(const CacheEntryInfo& info) const;
 
   std::shared_ptr<const StateLayout> layout_;
   std::uint64_t systemId_ = 0;

@@ -88,6 +88,7 @@ void MultibodyTree::finalize(StateLayout& layout) {
     body.parentFixedToGround = bodies_[body.parent].fixedToGround;
     body.fixedToGround = body.parentFixedToGround && body.nu == 0;
   }
+  findPinsOnFixedParents();
   kindRuns_.clear();
   for (int b = 1; b < getNumBodies(); ++b) {
     if (kindRuns_.empty() || bodies_[b].mobilizer.index() != bodies_[b - 1].mobilizer.index())
@@ -114,6 +115,29 @@ void MultibodyTree::finalize(StateLayout& layout) {
   massMatrix.M = Matrix::Zero(nu_, nu_);
   massMatrixIndex_ = layout.addCacheEntry("mass matrix", Stage::Position, std::move(massMatrix));
   finalized_ = true;
+}
+
+// Poses of the bodies welded to Ground (only Welds, whose X_FM is the identity,
+// between them and Ground), then the Pins about their origins on such bodies.
+void MultibodyTree::findPinsOnFixedParents() {
+  std::vector<Transform> X_GB(bodies_.size());
+  std::vector<char> poseKnown(bodies_.size(), 0);
+  poseKnown[0] = 1;
+  pinOnFixedParentOf_.assign(bodies_.size(), -1);
+  pinsOnFixedParent_.clear();
+  for (int b = 1; b < getNumBodies(); ++b) {
+    const Body& body = bodies_[b];
+    if (!poseKnown[body.parent]) continue;
+    const Transform X_GF = X_GB[body.parent] * body.X_PF;
+    if (std::holds_alternative<WeldMobilizer>(body.mobilizer)) {
+      X_GB[b] = X_GF * body.X_MB;
+      poseKnown[b] = 1;
+    } else if (std::holds_alternative<PinMobilizer>(body.mobilizer) && body.MoIsBo) {
+      pinOnFixedParentOf_[b] = static_cast<int>(pinsOnFixedParent_.size());
+      pinsOnFixedParent_.push_back(
+          {RotationAboutZTerms(X_GF.R(), body.X_MB.R()), X_GF.p(), X_GF.R().z()});
+    }
+  }
 }
 
 void MultibodyTree::requireFinalized(const char* caller) const {

@@ -155,6 +155,16 @@ class MultibodyTree {
   std::vector<Body> bodies_;
   /// Per body, set by finalize(): X_PF is a pure translation, so R_GF = R_GP.
   std::vector<char> X_PFIsTranslation_;
+  /// A Pin turning about Bo (MoIsBo) on a parent welded to Ground: its origin
+  /// and axis never move, and R_GB(q) = R_GF R(Z, q) R_MB in linear form.
+  struct PinOnFixedParent {
+    RotationAboutZTerms R_GB;
+    Vec3 p_GB = Vec3::Zero(), h_G = Vec3::Zero();
+  };
+  /// Set by finalize(): per body, its index in pinsOnFixedParent_, or -1.
+  std::vector<int> pinOnFixedParentOf_;
+  std::vector<PinOnFixedParent> pinsOnFixedParent_;
+  void findPinsOnFixedParents();
   /// Set by finalize(): every mobilizer has qdot = u, so calcQDot is a copy.
   bool qDotIsU_ = false;
   int nq_ = 0, nu_ = 0;

@@ -116,4 +116,29 @@ inline ModelSpec weldedBaseTree(unsigned seed, int n) {
   return spec;
 }
 
+/// Arm26's shape: a base welded to Ground through two Welds, Pins about their
+/// body origins on Ground and on the welded bodies (bodies 3-5, frames F and M
+/// turned at random), then n - 5 bodies of every kind, M at the body origin, on
+/// a random earlier body.
+inline ModelSpec pinsOnWeldedBase(unsigned seed, int n) {
+  std::mt19937 rng(seed);
+  ModelSpec spec;
+  spec.name = "pinsOnWeldedBase" + std::to_string(seed);
+  for (int i = 1; i <= n; ++i) {
+    int parent = 0;
+    Mobilizer mobilizer = PinMobilizer{};
+    if (i <= 2) {
+      parent = i - 1;
+      mobilizer = WeldMobilizer{};
+    } else if (i <= 5) {
+      parent = i - 3;  // Ground, then the two welded bodies
+    } else {
+      parent = std::uniform_int_distribution<int>(1, i - 1)(rng);
+      mobilizer = mobilizerOfKind(static_cast<int>((i + seed) % kNumMobilizerKinds));
+    }
+    spec.bodies.push_back(randomBody(rng, i, parent, std::move(mobilizer), true));
+  }
+  return spec;
+}
+
 }  // namespace sinew::testing

@@ -151,6 +151,15 @@ TEST_CASE("welded base, body frames M at the body origins") {
   }
 }
 
+TEST_CASE("Pins about their body origins on Ground and on a welded base") {
+  for (unsigned seed = 1; seed <= 2; ++seed) {
+    ModelSpec spec = pinsOnWeldedBase(seed, 14);
+    for (BodySpec& b : spec.bodies)
+      if (std::holds_alternative<FunctionBasedMobilizer>(b.mobilizer)) b.mobilizer = PinMobilizer{};
+    checkModel(spec, true);
+  }
+}
+
 TEST_CASE("kind Weld") { checkKind("Weld"); }
 TEST_CASE("kind Pin") { checkKind("Pin"); }
 TEST_CASE("kind Slider") { checkKind("Slider"); }

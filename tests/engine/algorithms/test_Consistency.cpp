@@ -14,6 +14,7 @@ std::vector<ModelSpec> consistencyModels() {
   std::vector<ModelSpec> models = {rodChain(10), humanoid(), freeBlock()};
   for (unsigned seed = 1; seed <= 6; ++seed) models.push_back(randomMixedTree(seed, 20));
   for (unsigned seed = 1; seed <= 3; ++seed) models.push_back(weldedBaseTree(seed, 20));
+  for (unsigned seed = 1; seed <= 2; ++seed) models.push_back(pinsOnWeldedBase(seed, 14));
   return models;
 }
 
@@ -54,6 +55,30 @@ TEST_CASE("ABA agrees with a mass-matrix solve and RNEA inverts it, for every mo
     tree.calcResidualForce(s, s.getUDot(), applied.mobilityForces, applied.bodyForces_G,
                            residual);
     CHECK(residual.norm() <= 1e-10 * std::max(1.0, bias.norm()));
+  }
+}
+
+// The passes' shortcuts (Pins about Bo, parents welded to Ground) must leave
+// each body's gyroscopic force b = [w x I_Bo w; m w x (w x c)] as defined,
+// though a Pin on a fixed parent has h . b = 0 and its udot cannot show it.
+TEST_CASE("every body's cached gyroscopic force is the one its velocity defines") {
+  for (const ModelSpec& spec : consistencyModels()) {
+    CAPTURE(spec.name);
+    const auto system = buildSystem(spec);
+    const MultibodyTree& tree = system->getTree();
+    State s = system->makeState();
+    randomizeState(*system, s, 7);
+    system->realize(s, Stage::Velocity);
+    const TreeCache& c = tree.getCache(s);
+    for (int b = 1; b < tree.getNumBodies(); ++b) {
+      CAPTURE(b);
+      const SpatialInertia& M = c.position[b].M_Bo_G;
+      const Vec3 w = c.velocity[b].V_GB.head<3>();
+      const Vec3 torque = w.cross(M.I_O * w), force = M.mass * w.cross(w.cross(M.c));
+      const SpatialVec& gyroscopic = c.velocity[b].gyroscopic_G;
+      CHECK((gyroscopic.head<3>() - torque).norm() <= 1e-12 * std::max(1.0, torque.norm()));
+      CHECK((gyroscopic.tail<3>() - force).norm() <= 1e-12 * std::max(1.0, force.norm()));
+    }
   }
 }
 

@@ -43,10 +43,12 @@ SpatialVec poseDerivative(const Transform& Xm, const Transform& Xp, double h) {
 }  // namespace
 
 TEST_CASE("body velocity and acceleration are finite differences of pose and velocity") {
-  for (unsigned seed = 1; seed <= kNumMobilizerKinds + 3; ++seed) {
-    // The last three: a welded base, and body frames M at the body origins.
-    const ModelSpec spec = seed <= kNumMobilizerKinds ? randomMixedTree(seed, 8)
-                                                      : weldedBaseTree(seed, 10);
+  for (unsigned seed = 1; seed <= kNumMobilizerKinds + 5; ++seed) {
+    // Then three with a welded base and body frames M at the body origins, and
+    // two with Pins about their origins on Ground and on the welded base.
+    const ModelSpec spec = seed <= kNumMobilizerKinds       ? randomMixedTree(seed, 8)
+                           : seed <= kNumMobilizerKinds + 3 ? weldedBaseTree(seed, 10)
+                                                            : pinsOnWeldedBase(seed, 10);
     CAPTURE(spec.name);
     const auto system = buildSystem(spec);
     const MultibodyTree& tree = system->getTree();

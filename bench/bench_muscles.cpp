@@ -59,7 +59,7 @@ void simulateArm26(benchmark::State& state) {
   Manager manager(system, integrator);
   manager.setRecordTrajectory(false);
   for (auto _ : state) {
-    const State final = manager.integrate(s0, 1.0);
+    const State& final = manager.integrate(s0, 1.0);
     benchmark::DoNotOptimize(final.getQ().data());
   }
   state.counters["realTimeFactor"] =

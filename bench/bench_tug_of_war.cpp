@@ -26,7 +26,7 @@ void simulateTugOfWar(benchmark::State& state) {
   Manager manager(system, integrator);
   manager.setRecordTrajectory(false);
   for (auto _ : state) {
-    const State final = manager.integrate(s0, tow::kFinalTime);
+    const State& final = manager.integrate(s0, tow::kFinalTime);
     benchmark::DoNotOptimize(final.getQ().data());
   }
   state.counters["steps"] = static_cast<double>(manager.getStatistics().stepsTaken);

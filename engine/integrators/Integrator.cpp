@@ -130,7 +130,7 @@ void Integrator::initialize(const State& initial) {
     throw std::invalid_argument(out.str());
   }
   advanced_ = initial;
-  interp_ = initial;
+  interpStale_ = true;  // copied from advanced_ when first needed
   current_ = &advanced_;
   stats_ = IntegratorStatistics{};
   nonFinite_ = NonFiniteValue{};
@@ -487,7 +487,12 @@ void Integrator::interpolate(double t, Vector& y) const {
   y.noalias() = h00 * y0_ + (h10 * h) * f0_ + h01 * yAdv_ + (h11 * h) * fAdv_;
 }
 
+// interp_ takes everything but (t, y) from the advanced state, once per run.
 void Integrator::makeInterpolatedState(double t) {
+  if (interpStale_) {
+    interp_ = advanced_;
+    interpStale_ = false;
+  }
   interpolate(t, yInterp_);
   writeY(interp_, t, yInterp_);
   if (projectInterpolated_) {

@@ -251,6 +251,7 @@ class Integrator {
   // Run.
   bool initialized_ = false;
   State advanced_, interp_;
+  bool interpStale_ = true;  ///< interp_ has not been made from this run's states yet
   const State* current_ = nullptr;
   double h_ = 0, lastStepTaken_ = 0;
   double t0_ = 0;

@@ -30,7 +30,7 @@ void Manager::record(const State& s) {
   for (Observer* o : observers_) o->step(s);
 }
 
-State Manager::integrate(const State& initial, double finalTime) {
+const State& Manager::integrate(const State& initial, double finalTime) {
   system_.requireOwnState(initial, "Manager::integrate");
   const double t0 = initial.getTime();
   if (!(finalTime >= t0)) {

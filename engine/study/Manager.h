@@ -8,7 +8,7 @@
 //   integ.setAccuracy(1e-5);
 //   Manager manager(system, integ);
 //   manager.setReportInterval(0.01);
-//   State final = manager.integrate(s0, 10.0);
+//   const State& final = manager.integrate(s0, 10.0);  // the integrator's state
 //   const Trajectory& trajectory = manager.getTrajectory();
 //
 // Recorded times: t0, then with an interval dt > 0, t0 + k dt for every k with
@@ -41,10 +41,11 @@ class Manager {
   void addObserver(Observer& observer) { observers_.push_back(&observer); }
 
   /// Integrates from `initial` (made by this System; at its time t0) to finalTime >= t0
-  /// and returns the final state. Initializes the integrator, so its statistics are
-  /// this run's. An IntegrationError propagates after the trajectory and observers
-  /// have received everything recorded before it.
-  State integrate(const State& initial, double finalTime);
+  /// and returns the final state, the integrator's own (as OpenSim's Manager does):
+  /// valid until the integrator runs again; copy it to keep it. Initializes the
+  /// integrator, so its statistics are this run's. An IntegrationError propagates
+  /// after the trajectory and observers have received everything recorded before it.
+  const State& integrate(const State& initial, double finalTime);
 
   const Trajectory& getTrajectory() const { return trajectory_; }
   const IntegratorStatistics& getStatistics() const { return integrator_.getStatistics(); }

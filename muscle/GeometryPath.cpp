@@ -16,6 +16,12 @@ double rigidLength(const PathPoint& a, const PathPoint& b) {
   return rigid ? (b.getFixedLocationInBody() - a.getFixedLocationInBody()).norm() : -1.0;
 }
 
+/// Point S of body B located in G: returns p_GS and sets r_GS, from B's origin.
+inline Vec3 locatePoint(const Transform& X_GB, const Vec3& p_BS, Vec3& r_GS) {
+  r_GS = X_GB.rotate(p_BS);
+  return X_GB.p() + r_GS;
+}
+
 /// A segment from S on body A to S' on body B, located in G: its ends from their
 /// bodies' origins, and the vector d from its start to its end and d's length.
 struct SegmentInG {
@@ -25,9 +31,8 @@ struct SegmentInG {
 inline SegmentInG locateSegment(const Transform& X_GA, const Vec3& p_AS, const Transform& X_GB,
                                 const Vec3& p_BS) {
   SegmentInG g;
-  g.r_GA = X_GA.rotate(p_AS);
-  g.r_GB = X_GB.rotate(p_BS);
-  g.d = (X_GB.p() + g.r_GB) - (X_GA.p() + g.r_GA);
+  const Vec3 p_GA = locatePoint(X_GA, p_AS, g.r_GA);
+  g.d = locatePoint(X_GB, p_BS, g.r_GB) - p_GA;
   g.length = g.d.norm();
   return g;
 }
@@ -89,31 +94,44 @@ PathWorkspace GeometryPath::makeWorkspace(int numBodies, int nu) const {
   PathWorkspace ws;
   ws.active.assign(points_.size(), -1);
   // Without conditional points every point is active at every State.
-  if (!hasConditionalPoints_)
+  if (!hasConditionalPoints_) {
     for (int i = 0; i < getNumPoints(); ++i) ws.active[i] = i;
+    ws.numActive = getNumPoints();
+  }
   // Each segment pulls at both ends: at most two entries per point.
   ws.unitBodyForces.assign(2 * points_.size(), PathBodyForce{});
   ws.unitMovingPointForces.assign(2 * points_.size(), PathMovingPointForce{});
   ws.bodyForces_G.assign(numBodies, SpatialVec::Zero());
   ws.mobilityForces = Vector::Zero(nu);
   ws.generalizedForces = Vector::Zero(nu);
+  if (allFixed_) layOutFixedWorkspace(ws);
   return ws;
+}
+
+void GeometryPath::layOutFixedWorkspace(PathWorkspace& ws) const {
+  ws.numActive = getNumPoints();
+  ws.numUnitBodyForces = static_cast<int>(fixedUnitForceBodies_.size());
+  for (int k = 0; k < ws.numUnitBodyForces; ++k)
+    ws.unitBodyForces[k].body = fixedUnitForceBodies_[k];
+  ws.numUnitMovingPointForces = 0;
 }
 
 void GeometryPath::findActivePoints(const MultibodyTree& tree, const State& s,
                                     PathWorkspace& ws) const {
   requireSize("GeometryPath::findActivePoints", "workspace", ws.active.size(), points_.size(),
               "make the workspace with this path's makeWorkspace()");
+  const std::vector<BodyPositionCache>& poses = tree.getCache(s).position;
+  if (allFixed_) {
+    layOutFixedWorkspace(ws);
+    locateFixed(poses, ws);
+    return;
+  }
   ws.numUnitBodyForces = 0;
   ws.numUnitMovingPointForces = 0;
-  const std::vector<BodyPositionCache>& poses = tree.getCache(s).position;
   if (!hasConditionalPoints_) {
     ws.numActive = getNumPoints();  // ws.active lists them all since makeWorkspace()
     ws.length = rigidLength_;
-    if (allFixed_)
-      addFixedSegments(poses, ws);
-    else
-      for (const auto& [a, b] : nonRigidSegments_) addNonRigidSegment(tree, s, poses, a, b, ws);
+    for (const auto& [a, b] : nonRigidSegments_) addNonRigidSegment(tree, s, poses, a, b, ws);
     return;
   }
   ws.numActive = 0;
@@ -171,27 +189,49 @@ void GeometryPath::addNonRigidSegment(const MultibodyTree& tree, const State& s,
   addUnitPull(tree, s, b, g.r_GB, -e, ws);
 }
 
-void GeometryPath::addFixedSegments(const std::vector<BodyPositionCache>& poses,
-                                    PathWorkspace& ws) const {
-  ws.numUnitBodyForces = static_cast<int>(fixedUnitForceBodies_.size());
-  for (int k = 0; k < ws.numUnitBodyForces; ++k) {
-    ws.unitBodyForces[k].body = fixedUnitForceBodies_[k];
-    ws.unitBodyForces[k].F_G.setZero();
-  }
+// One segment of an all-fixed path: adds its pulls to ws and returns its length.
+// An end on ground (kMovesA or kMovesB false) has p_BS = p_GS, as ground's pose is
+// the identity, and takes no pull: nothing is rotated there.
+template <bool kMovesA, bool kMovesB>
+inline double GeometryPath::addFixedSegment(const FixedSegment& segment,
+                                            const std::vector<BodyPositionCache>& poses,
+                                            PathWorkspace& ws) {
   const auto pull = [&](int k, const Vec3& r_GS, const Vec3& f_G) {
     SpatialVec& F_G = ws.unitBodyForces[k].F_G;
     F_G.head<3>() += r_GS.cross(f_G);
     F_G.tail<3>() += f_G;
   };
+  Vec3 r_GA, r_GB;
+  const Vec3 p_GA =
+      kMovesA ? locatePoint(poses[segment.bodyA].X_GB, segment.p_AS, r_GA) : segment.p_AS;
+  const Vec3 p_GB =
+      kMovesB ? locatePoint(poses[segment.bodyB].X_GB, segment.p_BS, r_GB) : segment.p_BS;
+  const Vec3 d = p_GB - p_GA;
+  const double length = d.norm();
+  if (length == 0) return 0;  // coincident points: no direction, no force
+  const Vec3 e = d / length;
+  if constexpr (kMovesA) pull(segment.forceA, r_GA, e);
+  if constexpr (kMovesB) pull(segment.forceB, r_GB, -e);
+  return length;
+}
+
+// addNonRigidSegment for every segment of an all-fixed path, from its resolved
+// table rather than its points.
+double GeometryPath::locateFixed(const std::vector<BodyPositionCache>& poses,
+                                 PathWorkspace& ws) const {
+  const int numForces = static_cast<int>(fixedUnitForceBodies_.size());
+  for (int k = 0; k < numForces; ++k) ws.unitBodyForces[k].F_G.setZero();
+  double length = rigidLength_;
   for (const FixedSegment& segment : fixedSegments_) {
-    const SegmentInG g = locateSegment(poses[segment.bodyA].X_GB, segment.p_AS,
-                                       poses[segment.bodyB].X_GB, segment.p_BS);
-    ws.length += g.length;
-    if (g.length == 0) continue;  // coincident points: no direction, no force
-    const Vec3 e = g.d / g.length;
-    if (segment.forceA >= 0) pull(segment.forceA, g.r_GA, e);
-    if (segment.forceB >= 0) pull(segment.forceB, g.r_GB, -e);
+    if (segment.bodyA == kGround)
+      length += addFixedSegment<false, true>(segment, poses, ws);
+    else if (segment.bodyB == kGround)
+      length += addFixedSegment<true, false>(segment, poses, ws);
+    else
+      length += addFixedSegment<true, true>(segment, poses, ws);
   }
+  ws.length = length;
+  return length;
 }
 
 void GeometryPath::throwTooFewActive(const PathWorkspace& ws) const {

@@ -76,6 +76,14 @@ class GeometryPath {
   /// realizes Position; the *OfActive functions below likewise do not check the
   /// stage).
   void findActivePoints(const MultibodyTree& tree, const State& s, PathWorkspace& ws) const;
+  /// Whether locateFixed() applies: every point fixed, at least two of them.
+  bool hasFixedRoute() const { return allFixed_ && getNumPoints() >= 2; }
+  /// findActivePoints for such a path, from the tree's body poses, returning the
+  /// length: only the segment arithmetic, nothing checked per call. ws must be
+  /// this path's own (from its makeWorkspace(), which lays out what the route
+  /// does not rewrite; findActivePoints keeps that layout), e.g. a force
+  /// element's cache entry.
+  double locateFixed(const std::vector<BodyPositionCache>& poses, PathWorkspace& ws) const;
   /// Sum of the segment lengths (Position stage). Throws std::runtime_error
   /// when fewer than two points are active.
   double calcLength(const MultibodyTree& tree, const State& s, PathWorkspace& ws) const;
@@ -127,9 +135,12 @@ class GeometryPath {
     int forceA = -1, forceB = -1;
   };
   void resolveFixedSegments();
-  /// addNonRigidSegment for every segment of an all-fixed path, without looking
-  /// at its points.
-  void addFixedSegments(const std::vector<BodyPositionCache>& poses, PathWorkspace& ws) const;
+  /// What locateFixed() relies on ws to hold: every point active, the unit body
+  /// forces' bodies, no moving-point forces.
+  void layOutFixedWorkspace(PathWorkspace& ws) const;
+  template <bool kMovesA, bool kMovesB>
+  static double addFixedSegment(const FixedSegment& segment,
+                                const std::vector<BodyPositionCache>& poses, PathWorkspace& ws);
 
   std::string name_;
   std::vector<PathPoint> points_;

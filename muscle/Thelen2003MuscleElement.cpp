@@ -32,6 +32,10 @@ void Thelen2003MuscleElement::allocate(StateLayout& layout) {
 
 void Thelen2003MuscleElement::realizePosition(const MultibodyTree& tree, const State& s) const {
   MuscleEvaluation& e = s.updCacheEntry(evaluation_);
+  if (path_.hasFixedRoute()) {  // the workspace is the path's own: nothing to check
+    e.pathLength = path_.locateFixed(tree.getCache(s).position, e.path);
+    return;
+  }
   path_.findActivePoints(tree, s, e.path);
   e.pathLength = path_.calcLengthOfActive(e.path);
 }

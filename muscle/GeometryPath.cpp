@@ -278,17 +278,6 @@ void GeometryPath::addInTension(const MultibodyTree& tree, const State& s, doubl
   addInTensionOfActive(tree, s, tension, ws, forces);
 }
 
-void GeometryPath::addInTensionOfActive(const MultibodyTree&, const State& s,
-                                        double tension, const PathWorkspace& ws,
-                                        ForceAccumulator& forces) const {
-  requireTwoActive(ws);
-  for (int k = 0; k < ws.numUnitBodyForces; ++k) {
-    const PathBodyForce& unit = ws.unitBodyForces[k];
-    forces.bodyForces_G[unit.body] += tension * unit.F_G;
-  }
-  if (ws.numUnitMovingPointForces > 0) addInMovingPointTension(s, tension, ws, forces);
-}
-
 void GeometryPath::addInMovingPointTension(const State& s, double tension,
                                            const PathWorkspace& ws,
                                            ForceAccumulator& forces) const {

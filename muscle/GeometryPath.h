@@ -103,8 +103,16 @@ class GeometryPath {
   }
   double calcLengtheningSpeedOfActive(const MultibodyTree& tree, const State& s,
                                       const PathWorkspace& ws) const;
-  void addInTensionOfActive(const MultibodyTree& tree, const State& s, double tension,
-                            const PathWorkspace& ws, ForceAccumulator& forces) const;
+  /// (Inline: a muscle calls it at every evaluation.)
+  void addInTensionOfActive(const MultibodyTree&, const State& s, double tension,
+                            const PathWorkspace& ws, ForceAccumulator& forces) const {
+    requireTwoActive(ws);
+    for (int k = 0; k < ws.numUnitBodyForces; ++k) {
+      const PathBodyForce& unit = ws.unitBodyForces[k];
+      forces.bodyForces_G[unit.body] += tension * unit.F_G;
+    }
+    if (ws.numUnitMovingPointForces > 0) addInMovingPointTension(s, tension, ws, forces);
+  }
   /// Generalized forces of unit tension, r = -dL/du, one per mobility, in
   /// ws.generalizedForces (Position stage).
   const Vector& calcMomentArms(const MultibodyTree& tree, const State& s,

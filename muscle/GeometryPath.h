@@ -76,6 +76,14 @@ class GeometryPath {
   /// realizes Position; the *OfActive functions below likewise do not check the
   /// stage).
   void findActivePoints(const MultibodyTree& tree, const State& s, PathWorkspace& ws) const;
+  /// Whether locateFixed() applies: every point fixed, at least two of them.
+  bool hasFixedRoute() const { return allFixed_ && getNumPoints() >= 2; }
+  /// findActivePoints for such a path, from the tree's body poses, returning the
+  /// length: only the segment arithmetic, nothing checked per call. ws must be
+  /// this path's own (from its makeWorkspace(), which lays out what the route
+  /// does not rewrite; findActivePoints keeps that layout), e.g. a force
+  /// element's cache entry.
+  double locateFixed(const std::vector<BodyPositionCache>& poses, PathWorkspace& ws) const;
   /// Sum of the segment lengths (Position stage). Throws std::runtime_error
   /// when fewer than two points are active.
   double calcLength(const MultibodyTree& tree, const State& s, PathWorkspace& ws) const;
@@ -95,8 +103,16 @@ class GeometryPath {
   }
   double calcLengtheningSpeedOfActive(const MultibodyTree& tree, const State& s,
                                       const PathWorkspace& ws) const;
-  void addInTensionOfActive(const MultibodyTree& tree, const State& s, double tension,
-                            const PathWorkspace& ws, ForceAccumulator& forces) const;
+  /// (Inline: a muscle calls it at every evaluation.)
+  void addInTensionOfActive(const MultibodyTree&, const State& s, double tension,
+                            const PathWorkspace& ws, ForceAccumulator& forces) const {
+    requireTwoActive(ws);
+    for (int k = 0; k < ws.numUnitBodyForces; ++k) {
+      const PathBodyForce& unit = ws.unitBodyForces[k];
+      forces.bodyForces_G[unit.body] += tension * unit.F_G;
+    }
+    if (ws.numUnitMovingPointForces > 0) addInMovingPointTension(s, tension, ws, forces);
+  }
   /// Generalized forces of unit tension, r = -dL/du, one per mobility, in
   /// ws.generalizedForces (Position stage).
   const Vector& calcMomentArms(const MultibodyTree& tree, const State& s,
@@ -127,9 +143,12 @@ class GeometryPath {
     int forceA = -1, forceB = -1;
   };
   void resolveFixedSegments();
-  /// addNonRigidSegment for every segment of an all-fixed path, without looking
-  /// at its points.
-  void addFixedSegments(const std::vector<BodyPositionCache>& poses, PathWorkspace& ws) const;
+  /// What locateFixed() relies on ws to hold: every point active, the unit body
+  /// forces' bodies, no moving-point forces.
+  void layOutFixedWorkspace(PathWorkspace& ws) const;
+  template <bool kMovesA, bool kMovesB>
+  static double addFixedSegment(const FixedSegment& segment,
+                                const std::vector<BodyPositionCache>& poses, PathWorkspace& ws);
 
   std::string name_;
   std::vector<PathPoint> points_;

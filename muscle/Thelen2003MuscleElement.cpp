@@ -40,6 +40,12 @@ void Thelen2003MuscleElement::realizePosition(const MultibodyTree& tree, const S
   e.pathLength = path_.calcLengthOfActive(e.path);
 }
 
+inline void Thelen2003MuscleElement::writeZDot(const State& s, const MuscleEvaluation& e,
+                                               Vector& zdot) const {
+  zdot[activationIndex_] = model_.calcActivationRate(getControl(s), getActivation(s));
+  zdot[fiberLengthIndex_] = e.muscle.fiberVelocity;
+}
+
 void Thelen2003MuscleElement::calcForces(const MultibodyTree& tree, const State& s,
                                          ForceAccumulator& f) const {
   // The muscle depends on z (activation, fiber length), which a State may change
@@ -47,12 +53,12 @@ void Thelen2003MuscleElement::calcForces(const MultibodyTree& tree, const State&
   MuscleEvaluation& e = s.updCacheEntry(evaluation_);
   e.muscle = model_.calcDynamics(getActivation(s), getFiberLength(s), e.pathLength);
   path_.addInTensionOfActive(tree, s, e.muscle.tendonForce, e.path, f);
+  if (f.zdot) writeZDot(s, e, *f.zdot);
 }
 
 void Thelen2003MuscleElement::calcZDot(const MultibodyTree&, const State& s, Vector& zdot) const {
-  const MuscleEvaluation& e = s.getCacheEntry(evaluation_);
-  zdot[activationIndex_] = model_.calcActivationRate(getControl(s), getActivation(s));
-  zdot[fiberLengthIndex_] = e.muscle.fiberVelocity;
+  s.requireStage(Stage::Dynamics, "Thelen2003MuscleElement::calcZDot");
+  writeZDot(s, s.getCacheEntry(evaluation_), zdot);
 }
 
 void Thelen2003MuscleElement::setActivation(State& s, double activation) const {

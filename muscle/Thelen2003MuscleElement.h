@@ -10,7 +10,7 @@
 // Per evaluation, once: the path's active points and length at Position, and at
 // Dynamics the muscle's tendon force and fiber velocity (Thelen2003Dynamics; they
 // depend on z, which changes without invalidating Velocity), the force applied
-// along the path. Neither needs the path's lengthening speed, nor the fiber
+// along the path, and da/dt and dlM/dt, written into the System's zdot there. Neither needs the path's lengthening speed, nor the fiber
 // forces, pennation angle, ... of the full Thelen2003Result: those are for
 // reporting, computed when first asked for (getPathLengtheningSpeed,
 // getMuscleResult) and kept until the State changes. Nothing allocates after the
@@ -42,11 +42,13 @@ class Thelen2003MuscleElement : public ControlledElement {
 
   void allocate(StateLayout& layout) override;
   void realizePosition(const MultibodyTree& tree, const State& s) const override;
+  /// Adds the tension along the path and, inside the System, writes da/dt and dlM/dt.
   void calcForces(const MultibodyTree& tree, const State& s, ForceAccumulator& f) const override;
+  /// The same derivatives (Dynamics stage), for callers outside the System's walk.
   void calcZDot(const MultibodyTree& tree, const State& s, Vector& zdot) const override;
   ForceElementHooks getHooks() const override {
     return {.realizeInstance = false, .realizeTime = false, .realizePosition = true,
-            .realizeVelocity = false, .calcZDot = true, .realizeReport = false};
+            .realizeVelocity = false, .calcZDot = false, .realizeReport = false};
   }
 
   const GeometryPath& getPath() const { return path_; }
@@ -80,6 +82,8 @@ class Thelen2003MuscleElement : public ControlledElement {
   Thelen2003Model::Equilibrium equilibrate(const MultibodyTree& tree, State& s) const;
 
  private:
+  void writeZDot(const State& s, const MuscleEvaluation& e, Vector& zdot) const;
+
   GeometryPath path_;
   Thelen2003Model model_;
   std::string statePrefix_;

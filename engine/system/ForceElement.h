@@ -16,6 +16,10 @@ namespace sinew {
 struct ForceAccumulator {
   std::vector<SpatialVec>& bodyForces_G;  ///< per body, about Bo, in G
   Vector& mobilityForces;                 ///< per mobility (size nu)
+  /// The State's zdot, zeroed, during the System's Dynamics stage (null elsewhere):
+  /// an element whose z derivatives need nothing past Dynamics (a muscle's) may
+  /// write them here and declare no calcZDot hook, saving a second visit.
+  Vector* zdot = nullptr;
 };
 
 /// Which of a force element's optional hooks do work (calcForces always runs).
@@ -37,7 +41,8 @@ class ForceElement {
   /// Topology: reserve this element's variables and cache entries.
   virtual void allocate(StateLayout&) {}
   /// The hooks below that this element implements (read once, by buildSystem).
-  /// Default: all; an element overriding a hook must not declare it false.
+  /// Default: all; an element overriding a hook must not declare it false, except
+  /// calcZDot when calcForces writes the same derivatives into ForceAccumulator::zdot.
   virtual ForceElementHooks getHooks() const { return {}; }
   virtual void realizeInstance(const MultibodyTree&, const State&) const {}
   virtual void realizeTime(const MultibodyTree&, const State&) const {}

@@ -131,7 +131,9 @@ void System::realizeStage(const State& s, Stage stage) const {
       AppliedForcesCache& applied = s.updCacheEntry(forcesIndex_);
       for (auto& F : applied.bodyForces_G) F.setZero();
       applied.mobilityForces.setZero();
-      ForceAccumulator accumulator{applied.bodyForces_G, applied.mobilityForces};
+      Vector& zdot = s.updZDotCache();  // some elements write theirs here (ForceAccumulator)
+      zdot.setZero();
+      ForceAccumulator accumulator{applied.bodyForces_G, applied.mobilityForces, &zdot};
       for (const auto& f : forces_) f->calcForces(tree_, s, accumulator);
       break;
     }
@@ -142,8 +144,7 @@ void System::realizeStage(const State& s, Stage stage) const {
       // Constraints: multipliers, then udot from ABA with their forces added.
       if (constraints_.size() > 0)
         constraints_.realizeAcceleration(s, applied.mobilityForces, applied.bodyForces_G);
-      Vector& zdot = s.updZDotCache();
-      zdot.setZero();
+      Vector& zdot = s.updZDotCache();  // zeroed at Dynamics
       for (const ForceElement* f : hooked_.zDot) f->calcZDot(tree_, s, zdot);
       break;
     }

@@ -153,6 +153,14 @@ TEST_CASE("muscles: activation follows the excitation with Thelen's time constan
   const double a = left.getActivation(s);
   CHECK(left.getActivationRate(s) == doctest::Approx((1.0 - a) / (0.015 * (0.5 + 1.5 * a))));
   CHECK(s.getZDot()[0] == doctest::Approx(left.getActivationRate(s)));
+  CHECK(s.getZDot()[1] == doctest::Approx(left.getFiberVelocity(s)).epsilon(1e-14));
+  // The System takes each muscle's derivatives from its Dynamics pass; the
+  // elements' own calcZDot gives the same.
+  const System& system = m.getSystem();
+  Vector zdot = Vector::Zero(s.nz());
+  for (int i = 0; i < system.getNumForces(); ++i)
+    system.getForce(i).calcZDot(system.getTree(), s, zdot);
+  CHECK(zdot == s.getZDot());
   // Excitations are clamped to [min_control, max_control] = [0.01, 1].
   left.setControl(s, 3.0);
   CHECK(left.getExcitation(s) == 1.0);

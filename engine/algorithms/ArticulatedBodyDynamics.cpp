@@ -238,9 +238,8 @@ const ArticulatedInertiaCache& MultibodyTree::getArticulatedInertias(const State
   ArticulatedInertiaCache& cache = s.updCacheEntry(articulatedIndex_);
   if (s.isCacheEntryValid(articulatedIndex_)) return cache;
   const TreeCache& c = getCache(s);
-  forEachBodyTipToBase([&](const auto& mob, int b) {
+  forEachMovingBodyTipToBase([&](const auto& mob, int b) {
     constexpr int N = std::decay_t<decltype(mob)>::kNu;
-    if (bodies_[b].fixedToGround) return;
     articulatedStep<N>(bodies_[b], c.position, cache.bodies, b, hasAxisAtBo(mob, bodies_[b]));
   });
   ++cache.evaluations;  // Ground's entry is not used and is not computed.
@@ -251,8 +250,8 @@ const ArticulatedInertiaCache& MultibodyTree::getArticulatedInertias(const State
 // Forward dynamics. When the articulated inertias are not yet valid for this q,
 // they are computed in the bias-force loop (and the lazy entry marked valid).
 // Bodies welded to Ground are skipped, and their children (Ground's included)
-// form no P+ or z+, since nobody reads them; Ground's A_GB keeps the zero the
-// cache was made with.
+// form no P+ or z+, since nobody reads them; Ground's and the welded bodies'
+// A_GB keep the zero the cache was made with.
 void MultibodyTree::realizeAcceleration(const State& s, const Vector& mobilityForces,
                                         const std::vector<SpatialVec>& bodyForces_G,
                                         Vector& udot) const {
@@ -261,10 +260,9 @@ void MultibodyTree::realizeAcceleration(const State& s, const Vector& mobilityFo
   const bool computeInertias = !s.isCacheEntryValid(articulatedIndex_);
   auto& ac = cache.bodies;
   TreeCache& c = updCache(s);
-  forEachBodyTipToBase([&](const auto& mob, int b) {
+  forEachMovingBodyTipToBase([&](const auto& mob, int b) {
     constexpr int N = std::decay_t<decltype(mob)>::kNu;
     const Body& body = bodies_[b];
-    if (body.fixedToGround) return;
     const bool axisAtBo = hasAxisAtBo(mob, body);
     if (computeInertias) articulatedStep<N>(body, c.position, ac, b, axisAtBo);
     const BodyVelocityCache& vc = c.velocity[b];
@@ -278,7 +276,7 @@ void MultibodyTree::realizeAcceleration(const State& s, const Vector& mobilityFo
     ++cache.evaluations;
     s.markCacheEntryValid(articulatedIndex_);
   }
-  forEachBodyBaseToTip([&](const auto& mob, int b) {
+  forEachMovingBodyBaseToTip([&](const auto& mob, int b) {  // welded bodies: A_GB = 0
     constexpr int N = std::decay_t<decltype(mob)>::kNu;
     const Body& body = bodies_[b];
     accelerationKernel<N>(body.nu, c.position[b], ac[b], c.acceleration[body.parent].A_GB,

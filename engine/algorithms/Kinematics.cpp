@@ -229,8 +229,9 @@ void MultibodyTree::realizePosition(const State& s) const {
   TreeCache& c = updCache(s);
   const double* q = s.getQ().data();
   // Ground's entries (body 0) keep the values the cache was made with (identity
-  // pose, no velocity) and no pass writes them.
-  forEachBodyBaseToTip([&](const auto& mob, int b) {
+  // pose, no velocity) and no pass writes them; the bodies welded to Ground are
+  // placed by this State's first pass only (TreeCache::fixedBodiesPlaced).
+  const auto place = [&](const auto& mob, int b) {
     const Body& body = bodies_[b];
     const PinOnFixedParent* pin = nullptr;
     if constexpr (std::is_same_v<std::decay_t<decltype(mob)>, PinMobilizer>)
@@ -238,14 +239,17 @@ void MultibodyTree::realizePosition(const State& s) const {
         pin = &pinsOnFixedParent_[pinOnFixedParentOf_[b]];
     positionKernel(mob, body, X_PFIsTranslation_[b], pin, q, c.position[body.parent],
                    c.position[b]);
-  });
+  };
+  if (c.fixedBodiesPlaced) return forEachMovingBodyBaseToTip(place);
+  forEachBodyBaseToTip(place);
+  c.fixedBodiesPlaced = true;
 }
 
 void MultibodyTree::realizeVelocity(const State& s) const {
   TreeCache& c = updCache(s);
   const double* q = s.getQ().data();
   const double* u = s.getU().data();
-  forEachBodyBaseToTip([&](const auto& mob, int b) {
+  forEachMovingBodyBaseToTip([&](const auto& mob, int b) {  // welded bodies stay at rest
     const Body& body = bodies_[b];
     velocityKernel(mob, body, q, u, c.position[b], c.velocity[body.parent], c.velocity[b]);
   });

@@ -90,10 +90,15 @@ void MultibodyTree::finalize(StateLayout& layout) {
   }
   findPinsOnFixedParents();
   kindRuns_.clear();
+  movingKindRuns_.clear();
   for (int b = 1; b < getNumBodies(); ++b) {
-    if (kindRuns_.empty() || bodies_[b].mobilizer.index() != bodies_[b - 1].mobilizer.index())
-      kindRuns_.push_back({b, b});
+    const bool sameKind = bodies_[b].mobilizer.index() == bodies_[b - 1].mobilizer.index();
+    if (kindRuns_.empty() || !sameKind) kindRuns_.push_back({b, b});
     kindRuns_.back().end = b + 1;
+    if (bodies_[b].fixedToGround) continue;
+    if (movingKindRuns_.empty() || movingKindRuns_.back().end != b || !sameKind)
+      movingKindRuns_.push_back({b, b});
+    movingKindRuns_.back().end = b + 1;
   }
   layout.nq += nq_;
   layout.nu += nu_;

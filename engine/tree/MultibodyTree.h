@@ -141,16 +141,26 @@ class MultibodyTree {
   /// Calls f(mob, b) for every body b but Ground, base to tip (or tip to base),
   /// with `mob` its mobilizer as its own kind: the kind is dispatched once per
   /// run of consecutive bodies of one kind, not once per body.
+  /// The same over the bodies that move (not welded to Ground) only.
   template <class F>
-  void forEachBodyBaseToTip(F&& f) const;
+  void forEachBodyBaseToTip(F&& f) const { forEachInRuns(kindRuns_, f); }
   template <class F>
-  void forEachBodyTipToBase(F&& f) const;
+  void forEachBodyTipToBase(F&& f) const { forEachInRunsReversed(kindRuns_, f); }
+  template <class F>
+  void forEachMovingBodyBaseToTip(F&& f) const { forEachInRuns(movingKindRuns_, f); }
+  template <class F>
+  void forEachMovingBodyTipToBase(F&& f) const { forEachInRunsReversed(movingKindRuns_, f); }
 
   /// Set by finalize(): bodies [first, end) share one mobilizer kind.
   struct KindRun {
     int first = 0, end = 0;
   };
   std::vector<KindRun> kindRuns_;
+  std::vector<KindRun> movingKindRuns_;  ///< the runs of bodies not welded to Ground
+  template <class F>
+  void forEachInRuns(const std::vector<KindRun>& runs, F& f) const;
+  template <class F>
+  void forEachInRunsReversed(const std::vector<KindRun>& runs, F& f) const;
 
   std::vector<Body> bodies_;
   /// Per body, set by finalize(): X_PF is a pure translation, so R_GF = R_GP.
@@ -175,8 +185,8 @@ class MultibodyTree {
 };
 
 template <class F>
-void MultibodyTree::forEachBodyBaseToTip(F&& f) const {
-  for (const KindRun& run : kindRuns_)
+void MultibodyTree::forEachInRuns(const std::vector<KindRun>& runs, F& f) const {
+  for (const KindRun& run : runs)
     std::visit([&](const auto& firstOfRun) {
       using Mob = std::decay_t<decltype(firstOfRun)>;
       for (int b = run.first; b < run.end; ++b) f(*std::get_if<Mob>(&bodies_[b].mobilizer), b);
@@ -184,8 +194,8 @@ void MultibodyTree::forEachBodyBaseToTip(F&& f) const {
 }
 
 template <class F>
-void MultibodyTree::forEachBodyTipToBase(F&& f) const {
-  for (auto run = kindRuns_.rbegin(); run != kindRuns_.rend(); ++run)
+void MultibodyTree::forEachInRunsReversed(const std::vector<KindRun>& runs, F& f) const {
+  for (auto run = runs.rbegin(); run != runs.rend(); ++run)
     std::visit([&](const auto& firstOfRun) {
       using Mob = std::decay_t<decltype(firstOfRun)>;
       for (int b = run->end - 1; b >= run->first; --b)

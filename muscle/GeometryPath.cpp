@@ -184,7 +184,7 @@ void GeometryPath::addNonRigidSegment(const MultibodyTree& tree, const State& s,
                     poses[points_[b].getBody()].X_GB, points_[b].calcLocationInBody(s));
   ws.length += g.length;
   if (g.length == 0) return;  // coincident points: no direction, no force
-  const Vec3 e = g.d / g.length;
+  const Vec3 e = g.d * (1 / g.length);  // one division, not three
   addUnitPull(tree, s, a, g.r_GA, e, ws);
   addUnitPull(tree, s, b, g.r_GB, -e, ws);
 }
@@ -209,7 +209,7 @@ inline double GeometryPath::addFixedSegment(const FixedSegment& segment,
   const Vec3 d = p_GB - p_GA;
   const double length = d.norm();
   if (length == 0) return 0;  // coincident points: no direction, no force
-  const Vec3 e = d / length;
+  const Vec3 e = d * (1 / length);  // one division, not three
   if constexpr (kMovesA) pull(segment.forceA, r_GA, e);
   if constexpr (kMovesB) pull(segment.forceB, r_GB, -e);
   return length;

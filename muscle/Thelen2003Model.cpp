@@ -74,6 +74,12 @@ Thelen2003Model::Thelen2003Model(const Thelen2003Parameters& p, Thelen2003Varian
     toeForce_ = 0.333333;
     linearStiffness_ = 1.712 / e0;
   }
+  inverseOptimalFiberLength_ = 1 / p_.optimalFiberLength;
+  inverseTendonSlackLength_ = 1 / p_.tendonSlackLength;
+  inverseActiveShape_ = 1 / p_.kShapeActive;
+  toeRate_ = kToeShape / toeStrain_;
+  toeScale_ = toeForce_ / std::expm1(kToeShape);
+  inverseAf_ = 1 / p_.af;
 }
 
 void Thelen2003Model::validate() const {
@@ -124,7 +130,7 @@ double Thelen2003Model::getEquilibriumTolerance() const {
 
 // Eq. 5: Gaussian active force-length.
 double Thelen2003Model::calcActiveForceLength(double l) const {
-  return std::exp(-(l - 1) * (l - 1) / p_.kShapeActive);
+  return std::exp(-(l - 1) * (l - 1) * inverseActiveShape_);
 }
 
 double Thelen2003Model::calcActiveForceLengthDerivative(double l) const {
@@ -155,7 +161,7 @@ double Thelen2003Model::calcTendonForce(double e) const {
   if (e > toeStrain_)
     f = linearStiffness_ * (e - toeStrain_) + toeForce_;
   else if (e > 0)
-    f = toeForce_ * std::expm1(kToeShape * e / toeStrain_) / std::expm1(kToeShape);
+    f = toeScale_ * std::expm1(toeRate_ * e);
   if (variant_ == Thelen2003Variant::Deprecated) f += 0.001 * (1 + e);
   return f;
 }
@@ -197,7 +203,7 @@ inline Thelen2003Model::VelocityAndSlope Thelen2003Model::currentVelocityCurve(
   const double c = 0.25 + 0.75 * aEff, Af = p_.af, Flen = p_.flen;
   const double k = lengtheningShape_;
   auto shortening = [&](double F) {
-    const double b = A + F / Af;
+    const double b = A + F * inverseAf_;
     return VelocityAndSlope{c * (F - A) / b, c / b - c * (F - A) / (Af * b * b)};
   };
   auto lengthening = [&](double F) {
@@ -348,8 +354,8 @@ inline Thelen2003Model::Core Thelen2003Model::calcCore(double activation, double
   Core c;
   c.aEff = forceActivation(activation);
   c.g = calcGeometry(fiberLength, pathLength);
-  c.normalizedFiberLength = c.g.fiberLength / p_.optimalFiberLength;
-  c.tendonStrain = c.g.tendonLength / p_.tendonSlackLength - 1;
+  c.normalizedFiberLength = normalizedFiberLength(c.g.fiberLength);
+  c.tendonStrain = tendonStrain(c.g.tendonLength);
   c.fal = calcActiveForceLength(c.normalizedFiberLength);
   c.fpe = calcPassiveForceLength(c.normalizedFiberLength);
   c.fse = calcTendonForce(c.tendonStrain);
@@ -437,8 +443,8 @@ Thelen2003Model::Residual Thelen2003Model::calcResidual(double aEff, double fibe
                                                         double pathLength, double pathSpeed) const {
   const double F0 = p_.maxIsometricForce;
   const Geometry g = calcGeometry(fiberLength, pathLength);
-  const double lNorm = g.fiberLength / p_.optimalFiberLength;
-  const double strain = g.tendonLength / p_.tendonSlackLength - 1;
+  const double lNorm = normalizedFiberLength(g.fiberLength);
+  const double strain = tendonStrain(g.tendonLength);
   const double fal = calcActiveForceLength(lNorm), fpe = calcPassiveForceLength(lNorm);
   const double fse = calcTendonForce(strain);
   const double kT = tendonStiffness(strain);

@@ -205,6 +205,21 @@ class Thelen2003Model {
   double lengtheningShape_ = 0;  ///< (2 + 2/Af) / (Flen - 1), of the force-velocity curve
   bool pennated_ = false;
   double toeStrain_ = 0, toeForce_ = 0, linearStiffness_ = 0;  // tendon curve constants
+  // Reciprocals and ratios of the parameters, so that an evaluation multiplies
+  // where it would divide by a constant (divisions are the slowest arithmetic).
+  double inverseOptimalFiberLength_ = 1, inverseTendonSlackLength_ = 1;
+  double inverseActiveShape_ = 1;  ///< 1 / gamma
+  /// l~ = 1 + (lM - lo) / lo and e = (lT - lTs) / lTs, by products: both come out
+  /// exact at lM = lo and lT = lTs, where the curves' slopes jump, and their signs
+  /// are exact (lM - lo is).
+  double normalizedFiberLength(double lM) const {
+    return (lM - p_.optimalFiberLength) * inverseOptimalFiberLength_ + 1;
+  }
+  double tendonStrain(double lT) const {
+    return (lT - p_.tendonSlackLength) * inverseTendonSlackLength_;
+  }
+  double toeRate_ = 1, toeScale_ = 1;  ///< kToe / eToe, F_toe / (e^kToe - 1)
+  double inverseAf_ = 1;
 };
 
 // Inline: the muscle element calls it at every evaluation.

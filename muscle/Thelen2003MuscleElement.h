@@ -10,7 +10,8 @@
 // Per evaluation, once: the path's active points and length at Position, and at
 // Dynamics the muscle's tendon force and fiber velocity (Thelen2003Dynamics; they
 // depend on z, which changes without invalidating Velocity), the force applied
-// along the path, and da/dt and dlM/dt, written into the System's zdot there. Neither needs the path's lengthening speed, nor the fiber
+// along the path, and da/dt and dlM/dt, written into the System's zdot there.
+// Neither needs the path's lengthening speed, nor the fiber
 // forces, pennation angle, ... of the full Thelen2003Result: those are for
 // reporting, computed when first asked for (getPathLengtheningSpeed,
 // getMuscleResult) and kept until the State changes. Nothing allocates after the

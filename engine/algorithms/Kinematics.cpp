@@ -61,6 +61,14 @@ SINEW_ALWAYS_INLINE void rotateInertiaToGround(const Body& body, const Mat33& R_
     rotateSymmetric(R_GB, body.I_Bo_B.matrix(), I_Bo_G);
 }
 
+// The body's spatial inertia about Bo in G, from its pose out.X_GB.
+SINEW_ALWAYS_INLINE void setSpatialInertiaInGround(const Body& body, BodyPositionCache& out) {
+  const Mat33& R_GB = out.X_GB.R().matrix();
+  out.M_Bo_G.mass = body.massProperties.mass;
+  out.M_Bo_G.c = mul(R_GB, body.massProperties.p_BBc);
+  rotateInertiaToGround(body, R_GB, out.M_Bo_G.I_O);
+}
+
 // Inputs: the body's q, its parent's pose, R_GF and p_PoFo (frame F on the
 // parent, in G). Outputs: X_GB, the shift vectors, H_GB (the mobility
 // velocities about Bo in G), R_GF for the kinds whose H_FM varies, and the
@@ -96,10 +104,7 @@ SINEW_ALWAYS_INLINE void placeBody(const Mob& mob, const Body& body, const Rotat
       }
   }
 
-  const Mat33& R_GB = out.X_GB.R().matrix();
-  out.M_Bo_G.mass = body.massProperties.mass;
-  out.M_Bo_G.c = mul(R_GB, body.massProperties.p_BBc);
-  rotateInertiaToGround(body, R_GB, out.M_Bo_G.I_O);
+  setSpatialInertiaInGround(body, out);
 }
 
 // A Pin about Bo on a parent welded to Ground: R_GB from its linear form in q,
@@ -115,10 +120,7 @@ SINEW_ALWAYS_INLINE void placePinOnFixedParent(const FixedPin& pin, const Body& 
   out.p_MoBo_G.setZero();
   out.H_GB.col(0).head<3>() = pin.h_G;
   out.H_GB.col(0).tail<3>().setZero();
-  const Mat33& R_GB = out.X_GB.R().matrix();
-  out.M_Bo_G.mass = body.massProperties.mass;
-  out.M_Bo_G.c = mul(R_GB, body.massProperties.p_BBc);
-  rotateInertiaToGround(body, R_GB, out.M_Bo_G.I_O);
+  setSpatialInertiaInGround(body, out);
 }
 
 // X_GF = X_GP X_PF is composed only as far as X_PF needs (identity, a pure
@@ -229,20 +231,29 @@ void MultibodyTree::realizePosition(const State& s) const {
   TreeCache& c = updCache(s);
   const double* q = s.getQ().data();
   // Ground's entries (body 0) keep the values the cache was made with (identity
-  // pose, no velocity) and no pass writes them; the bodies welded to Ground are
-  // placed by this State's first pass only (TreeCache::fixedBodiesPlaced).
-  const auto place = [&](const auto& mob, int b) {
+  // pose, no velocity) and no pass writes them; nor those of the bodies welded
+  // to Ground, which finalize() placed (placeFixedBodies).
+  forEachMovingBodyBaseToTip([&](const auto& mob, int b) {
     const Body& body = bodies_[b];
-    const PinOnFixedParent* pin = nullptr;
-    if constexpr (std::is_same_v<std::decay_t<decltype(mob)>, PinMobilizer>)
-      if (body.parentFixedToGround && pinOnFixedParentOf_[b] >= 0)
-        pin = &pinsOnFixedParent_[pinOnFixedParentOf_[b]];
-    positionKernel(mob, body, X_PFIsTranslation_[b], pin, q, c.position[body.parent],
-                   c.position[b]);
-  };
-  if (c.fixedBodiesPlaced) return forEachMovingBodyBaseToTip(place);
-  forEachBodyBaseToTip(place);
-  c.fixedBodiesPlaced = true;
+    const int pin = std::is_same_v<std::decay_t<decltype(mob)>, PinMobilizer>
+                        ? pinOnFixedParentOf_[b]
+                        : -1;
+    positionKernel(mob, body, X_PFIsTranslation_[b],
+                   pin >= 0 ? &pinsOnFixedParent_[pin] : nullptr, q,
+                   c.position[body.parent], c.position[b]);
+  });
+}
+
+void MultibodyTree::placeFixedBodies(std::vector<BodyPositionCache>& position) const {
+  const Vector q = Vector::Zero(nq_);  // bodies welded to Ground read none of it
+  for (int b = 1; b < getNumBodies(); ++b) {
+    const Body& body = bodies_[b];
+    if (!body.fixedToGround) continue;
+    std::visit([&](const auto& mob) {
+      positionKernel(mob, body, X_PFIsTranslation_[b], static_cast<const PinOnFixedParent*>(nullptr),
+                     q.data(), position[body.parent], position[b]);
+    }, body.mobilizer);
+  }
 }
 
 void MultibodyTree::realizeVelocity(const State& s) const {

@@ -88,7 +88,6 @@ void MultibodyTree::finalize(StateLayout& layout) {
     body.parentFixedToGround = bodies_[body.parent].fixedToGround;
     body.fixedToGround = body.parentFixedToGround && body.nu == 0;
   }
-  findPinsOnFixedParents();
   kindRuns_.clear();
   movingKindRuns_.clear();
   for (int b = 1; b < getNumBodies(); ++b) {
@@ -111,6 +110,8 @@ void MultibodyTree::finalize(StateLayout& layout) {
   cache.scratchMotions.resize(n);
   cache.scratchInertias.resize(n);
   cache.epsilon = Vector::Zero(nu_);
+  placeFixedBodies(cache.position);  // every State starts from these poses
+  findPinsOnFixedParents(cache.position);
   cacheIndex_ = layout.addCacheEntry("tree", Stage::Position, std::move(cache));
   ArticulatedInertiaCache articulated;
   articulated.bodies.resize(n);
@@ -122,26 +123,20 @@ void MultibodyTree::finalize(StateLayout& layout) {
   finalized_ = true;
 }
 
-// Poses of the bodies welded to Ground (only Welds, whose X_FM is the identity,
-// between them and Ground), then the Pins about their origins on such bodies.
-void MultibodyTree::findPinsOnFixedParents() {
-  std::vector<Transform> X_GB(bodies_.size());
-  std::vector<char> poseKnown(bodies_.size(), 0);
-  poseKnown[0] = 1;
+// The Pins about their origins on bodies welded to Ground (whose poses
+// placeFixedBodies has put in `position`).
+void MultibodyTree::findPinsOnFixedParents(const std::vector<BodyPositionCache>& position) {
   pinOnFixedParentOf_.assign(bodies_.size(), -1);
   pinsOnFixedParent_.clear();
   for (int b = 1; b < getNumBodies(); ++b) {
     const Body& body = bodies_[b];
-    if (!poseKnown[body.parent]) continue;
-    const Transform X_GF = X_GB[body.parent] * body.X_PF;
-    if (std::holds_alternative<WeldMobilizer>(body.mobilizer)) {
-      X_GB[b] = X_GF * body.X_MB;
-      poseKnown[b] = 1;
-    } else if (std::holds_alternative<PinMobilizer>(body.mobilizer) && body.MoIsBo) {
-      pinOnFixedParentOf_[b] = static_cast<int>(pinsOnFixedParent_.size());
-      pinsOnFixedParent_.push_back(
-          {RotationAboutZTerms(X_GF.R(), body.X_MB.R()), X_GF.p(), X_GF.R().z()});
-    }
+    if (!body.parentFixedToGround || !body.MoIsBo ||
+        !std::holds_alternative<PinMobilizer>(body.mobilizer))
+      continue;
+    const Transform X_GF = position[body.parent].X_GB * body.X_PF;
+    pinOnFixedParentOf_[b] = static_cast<int>(pinsOnFixedParent_.size());
+    pinsOnFixedParent_.push_back(
+        {RotationAboutZTerms(X_GF.R(), body.X_MB.R()), X_GF.p(), X_GF.R().z()});
   }
 }
 

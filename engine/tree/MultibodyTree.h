@@ -174,7 +174,11 @@ class MultibodyTree {
   /// Set by finalize(): per body, its index in pinsOnFixedParent_, or -1.
   std::vector<int> pinOnFixedParentOf_;
   std::vector<PinOnFixedParent> pinsOnFixedParent_;
-  void findPinsOnFixedParents();
+  /// For finalize(): the poses of the bodies welded to Ground, by the position
+  /// pass's own kernels, into the cache every State starts from (the passes then
+  /// visit only the moving bodies); then the Pins on such bodies.
+  void placeFixedBodies(std::vector<BodyPositionCache>& position) const;
+  void findPinsOnFixedParents(const std::vector<BodyPositionCache>& position);
   /// Set by finalize(): every mobilizer has qdot = u, so calcQDot is a copy.
   bool qDotIsU_ = false;
   int nq_ = 0, nu_ = 0;

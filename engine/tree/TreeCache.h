@@ -48,10 +48,6 @@ struct TreeCache {
   std::vector<SpatialVec> scratchMotions;
   std::vector<ArticulatedInertia> scratchInertias;  ///< composite inertias for calcM
   Vector epsilon;                          ///< per-mobility workspace (size nu)
-  /// Bodies welded to Ground never move: the first position pass of a State places
-  /// them, and the passes after it visit only the moving bodies (a welded body's
-  /// velocity and acceleration entries keep their zeros).
-  bool fixedBodiesPlaced = false;
 };
 
 /// Lazily evaluated, position-dependent entries (valid until q changes).

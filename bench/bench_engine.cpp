@@ -2,15 +2,19 @@
 // kinematics) on rodChain(N) for N = 1..200, humanoid() and freeBlock(), each next
 // to its Simbody peer (bench/simbody/) when Simbody is installed. Names:
 // <Measure>/<model>/<engine>, e.g. ForwardDynamics/chain10/sinew and
-// ForwardDynamics/chain10/simbody. Every call starts from a new state: the kernel
-// writes the next of four random states (fixed seeds) with updQ/updU, which backs
-// the State up below Position, then realizes and computes.
+// ForwardDynamics/chain10/simbody. Where the processor runs wider kernels than
+// the build's flags target (engine/tree/KernelSet.h), `sinew` is those and
+// `sinew_baseline` the baseline ones, measured in the same run. Every call
+// starts from a new state: the kernel writes the next of four random states
+// (fixed seeds) with updQ/updU, which backs the State up below Position, then
+// realizes and computes.
 #include <benchmark/benchmark.h>
 
 #include <map>
 #include <memory>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "bench/BenchKernel.h"
@@ -35,9 +39,9 @@ struct Fixture {
   std::vector<Vector> q, u, udot;
 };
 
-const Fixture& fixture(const std::string& model) {
-  static std::map<std::string, std::unique_ptr<Fixture>> fixtures;
-  std::unique_ptr<Fixture>& f = fixtures[model];
+const Fixture& fixture(const std::string& model, KernelSet kernels) {
+  static std::map<std::pair<std::string, KernelSet>, std::unique_ptr<Fixture>> fixtures;
+  std::unique_ptr<Fixture>& f = fixtures[{model, kernels}];
   if (f) return *f;
   f = std::make_unique<Fixture>();
   if (model == "humanoid")
@@ -46,7 +50,7 @@ const Fixture& fixture(const std::string& model) {
     f->spec = testing::freeBlock();
   else
     f->spec = testing::rodChain(std::stoi(model.substr(5)));  // "chain<N>"
-  f->system = testing::buildSystem(f->spec);
+  f->system = testing::buildSystem(f->spec, kernels);
   State s = f->system->makeState();
   std::mt19937 rng(42);
   std::uniform_real_distribution<double> dist(-1.0, 1.0);
@@ -166,9 +170,16 @@ void registerEngineKernels() {
   for (const Measure measure : kAllMeasures) {
     for (const std::string& model : models) {
       const std::string prefix = std::string(measureName(measure)) + "/" + model + "/";
-      registry.add(prefix + "sinew", [=] { return makeSinewKernel(measure, fixture(model)); });
+      const KernelSet best = bestKernelSet();
+      registry.add(prefix + "sinew",
+                   [=] { return makeSinewKernel(measure, fixture(model, best)); });
+      if (best != KernelSet::Baseline)  // the same kernels compiled for the build's flags only
+        registry.add(prefix + "sinew_baseline", [=] {
+          return makeSinewKernel(measure, fixture(model, KernelSet::Baseline));
+        });
 #if SINEW_HAVE_SIMBODY
-      registry.add(prefix + "simbody", [=] { return makePeerKernel(measure, fixture(model)); });
+      registry.add(prefix + "simbody",
+                   [=] { return makePeerKernel(measure, fixture(model, best)); });
 #endif
     }
   }

@@ -7,9 +7,17 @@
 # Simbody's and Eigen's headers), and GCC's manual advises against combining
 # -Werror with sanitizers. The regular build (scripts/test.sh, CI phase 1) is
 # the one that keeps the code warning-free.
+#
+# With SINEW_NATIVE on an AVX machine, GCC 12 reports -Warray-bounds inside
+# Eigen's AVX packet loads on Vec3s (model/ForceElements.cpp), a known false
+# positive of GCC 12 and later with Eigen 3.4 (GCC bug 106247, Eigen issue
+# 2506); there it stays a warning and does not fail the build.
 function(sinew_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
   if(SINEW_WERROR AND NOT SINEW_SANITIZE)
     target_compile_options(${target} PRIVATE -Werror)
+    if(SINEW_NATIVE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      target_compile_options(${target} PRIVATE -Wno-error=array-bounds)
+    endif()
   endif()
 endfunction()

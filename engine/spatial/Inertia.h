@@ -87,6 +87,11 @@ struct ArticulatedInertia {
   Mat33 B = Mat33::Zero();
   Mat33 C = Mat33::Zero();
 
+  ArticulatedInertia() = default;
+  /// Leaves the blocks unset, for a P that is written whole next (the inward passes).
+  struct Unset {};
+  SINEW_ALWAYS_INLINE explicit ArticulatedInertia(Unset) : A(), B(), C() {}
+
   static ArticulatedInertia fromSpatialInertia(const SpatialInertia& M);
   /// *this = M, in place (the inward passes start every body from its own M).
   void assign(const SpatialInertia& M);
@@ -100,12 +105,13 @@ struct ArticulatedInertia {
   /// by -p, i.e. from child origin Bo to parent origin Po with p = p_PoBo.
   ArticulatedInertia shiftedToParent(const Vec3& p_PoBo) const;
   /// parent += phi(p) P phi(p)^T, without temporaries (the inward passes).
-  void addShiftedTo(ArticulatedInertia& parent, const Vec3& p_PoBo) const {
+  SINEW_ALWAYS_INLINE void addShiftedTo(ArticulatedInertia& parent, const Vec3& p_PoBo) const {
     shiftInto(parent, p_PoBo, nullptr);
   }
   /// out = M + phi(p) P phi(p)^T: a parent's own inertia and its first child's
   /// contribution, written once (the inward passes).
-  void setShiftedPlus(const SpatialInertia& M, const Vec3& p_PoBo, ArticulatedInertia& out) const {
+  SINEW_ALWAYS_INLINE void setShiftedPlus(const SpatialInertia& M, const Vec3& p_PoBo,
+                                          ArticulatedInertia& out) const {
     shiftInto(out, p_PoBo, &M);
   }
 

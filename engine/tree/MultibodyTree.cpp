@@ -67,6 +67,16 @@ BodyIndex MultibodyTree::addBody(const std::string& name, BodyIndex parent,
   return index;
 }
 
+void MultibodyTree::setKernelSet(KernelSet set) {
+  if (finalized_)
+    throw std::logic_error(
+        "MultibodyTree::setKernelSet: the tree is finalized (its System is built)");
+  if (!isKernelSetAvailable(set))
+    throw std::invalid_argument(
+        "MultibodyTree::setKernelSet: this build or this processor has no AVX2 and FMA kernels");
+  kernelSet_ = set;
+}
+
 void MultibodyTree::finalize(StateLayout& layout) {
   if (finalized_) throw std::logic_error("MultibodyTree::finalize: already finalized");
   nq_ = nu_ = 0;

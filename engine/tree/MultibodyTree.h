@@ -9,6 +9,7 @@
 
 #include "engine/spatial/Inertia.h"
 #include "engine/state/State.h"
+#include "engine/tree/KernelSet.h"
 #include "engine/tree/Mobilizer.h"
 #include "engine/tree/TreeCache.h"
 
@@ -57,6 +58,11 @@ class MultibodyTree {
   /// Freezes the topology, assigns q and u slots and allocates the cache.
   void finalize(StateLayout& layout);
   bool isFinalized() const { return finalized_; }
+  /// The instruction set the passes run in: by default the widest this
+  /// processor has (KernelSet.h). Throws std::invalid_argument for a set it
+  /// cannot run, std::logic_error once the tree is finalized.
+  void setKernelSet(KernelSet set);
+  KernelSet getKernelSet() const { return kernelSet_; }
 
   int getNumBodies() const { return static_cast<int>(bodies_.size()); }
   int nq() const { return nq_; }
@@ -183,6 +189,7 @@ class MultibodyTree {
   bool qDotIsU_ = false;
   int nq_ = 0, nu_ = 0;
   bool finalized_ = false;
+  KernelSet kernelSet_ = bestKernelSet();
   CacheIndex<TreeCache> cacheIndex_;
   CacheIndex<ArticulatedInertiaCache> articulatedIndex_;
   CacheIndex<MassMatrixCache> massMatrixIndex_;

@@ -27,10 +27,13 @@ struct ModelSpec {
   Vec3 gravity = Vec3(0, -kStandardGravity, 0);
 };
 
-/// Builds the spec as a Sinew System (bodies in spec order, gravity added).
-inline std::unique_ptr<System> buildSystem(const ModelSpec& spec) {
+/// Builds the spec as a Sinew System (bodies in spec order, gravity added),
+/// its tree running the given kernel set.
+inline std::unique_ptr<System> buildSystem(const ModelSpec& spec,
+                                           KernelSet kernels = bestKernelSet()) {
   auto system = std::make_unique<System>();
   MultibodyTree& tree = system->updTree();
+  tree.setKernelSet(kernels);
   for (const BodySpec& b : spec.bodies)
     tree.addBody(b.name, BodyIndex(b.parent), b.X_PF, b.mobilizer, b.X_BM, b.massProperties);
   if (spec.gravity.norm() > 0) system->addForce<Gravity>(spec.gravity);

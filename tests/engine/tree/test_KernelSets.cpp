@@ -1,0 +1,96 @@
+// The tree's kernel sets (engine/tree/KernelSet.h): the wider set, where this
+// processor has it, gives what the baseline set gives up to rounding, pass by
+// pass, on random trees of every mobilizer kind; and the choice is checked.
+#include <doctest/doctest.h>
+
+#include <stdexcept>
+
+#include "tests/models/RandomTree.h"
+
+using namespace sinew;
+using namespace sinew::testing;
+
+namespace {
+
+std::vector<ModelSpec> kernelSetModels() {
+  std::vector<ModelSpec> models = {rodChain(10), humanoid(), freeBlock()};
+  for (unsigned seed = 1; seed <= 4; ++seed) models.push_back(randomMixedTree(seed, 20));
+  models.push_back(weldedBaseTree(1, 20));
+  models.push_back(pinsOnWeldedBase(1, 14));
+  return models;
+}
+
+double relativeError(const Eigen::Ref<const Vector>& a, const Eigen::Ref<const Vector>& b) {
+  return (a - b).norm() / std::max(1.0, b.norm());
+}
+
+// Every body's pose, velocity and acceleration, end to end.
+Vector bodyKinematics(const System& system, const State& s) {
+  const MultibodyTree& tree = system.getTree();
+  const int n = tree.getNumBodies();
+  Vector out(n * 18);
+  for (int b = 0; b < n; ++b) {
+    const Transform& X = tree.getBodyTransform(s, BodyIndex(b));
+    out.segment<9>(18 * b) = Eigen::Map<const Vector>(X.R().matrix().data(), 9);
+    out.segment<3>(18 * b + 9) = X.p();
+    out.segment<6>(18 * b + 12) = tree.getBodyAcceleration(s, BodyIndex(b));
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("the wider kernel set gives the baseline set's kinematics and dynamics, to rounding") {
+  if (!isKernelSetAvailable(KernelSet::Avx2Fma)) {
+    MESSAGE("this processor or build has no AVX2 and FMA kernels; only the baseline runs");
+    return;
+  }
+  for (const ModelSpec& spec : kernelSetModels()) {
+    CAPTURE(spec.name);
+    const auto wide = buildSystem(spec, KernelSet::Avx2Fma);
+    const auto base = buildSystem(spec, KernelSet::Baseline);
+    REQUIRE(wide->getTree().getKernelSet() == KernelSet::Avx2Fma);
+    REQUIRE(base->getTree().getKernelSet() == KernelSet::Baseline);
+    State sw = wide->makeState(), sb = base->makeState();
+    randomizeState(*wide, sw, 7);
+    sb.updQ() = sw.getQ();
+    sb.updU() = sw.getU();
+    wide->realize(sw, Stage::Acceleration);
+    base->realize(sb, Stage::Acceleration);
+    CHECK(relativeError(sw.getUDot(), sb.getUDot()) <= 1e-12);
+    CHECK(relativeError(bodyKinematics(*wide, sw), bodyKinematics(*base, sb)) <= 1e-12);
+    for (int b = 0; b < wide->getTree().getNumBodies(); ++b)
+      CHECK(relativeError(wide->getTree().getBodyVelocity(sw, BodyIndex(b)),
+                          base->getTree().getBodyVelocity(sb, BodyIndex(b))) <= 1e-12);
+
+    // M^-1 v through the lazily cached articulated inertias (the inertia pass alone).
+    State lw = wide->makeState(), lb = base->makeState();
+    lw.updQ() = lb.updQ() = sw.getQ();
+    wide->realize(lw, Stage::Position);
+    base->realize(lb, Stage::Position);
+    const Vector v = Vector::LinSpaced(sw.nu(), -1.0, 1.0);
+    Vector MInvVw, MInvVb;
+    wide->getTree().calcMInvV(lw, v, MInvVw);
+    base->getTree().calcMInvV(lb, v, MInvVb);
+    CHECK(relativeError(MInvVw, MInvVb) <= 1e-12);
+
+    // And the rounding does differ somewhere: the sets are not the same code.
+    if (spec.name == "chain10") CHECK(sw.getUDot() != sb.getUDot());
+  }
+}
+
+TEST_CASE("the kernel set is the widest available by default and fixed once the tree is built") {
+  auto system = buildSystem(rodChain(2));
+  CHECK(system->getTree().getKernelSet() == bestKernelSet());
+  CHECK(isKernelSetAvailable(KernelSet::Baseline));
+  MultibodyTree frozen;
+  StateLayout layout;
+  frozen.finalize(layout);
+  CHECK_THROWS_WITH_AS(frozen.setKernelSet(KernelSet::Baseline),
+                       doctest::Contains("setKernelSet: the tree is finalized"), std::logic_error);
+  if (!isKernelSetAvailable(KernelSet::Avx2Fma)) {
+    MultibodyTree tree;
+    CHECK_THROWS_WITH_AS(tree.setKernelSet(KernelSet::Avx2Fma),
+                         doctest::Contains("no AVX2 and FMA kernels"), std::invalid_argument);
+  }
+}

@@ -6,6 +6,9 @@
 // wider code on the machines that can (runtime dispatch, as glibc's libm does)
 // and the same binary still runs everywhere else. The two sets differ only in
 // rounding: FMA rounds a*b + c once, not twice.
+// SINEW_HAVE_AVX2_KERNELS is for the library's own sources; what a program can
+// run is what isKernelSetAvailable says (the library's answer, not the
+// includer's compiler's).
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
 #define SINEW_HAVE_AVX2_KERNELS 1
 #else
@@ -19,19 +22,10 @@ enum class KernelSet {
   Avx2Fma,   ///< x86-64 with AVX2 and FMA (Haswell, Zen and later)
 };
 
-/// True when this build has `set` and this processor can run it.
-inline bool isKernelSetAvailable(KernelSet set) {
-  if (set == KernelSet::Baseline) return true;
-#if SINEW_HAVE_AVX2_KERNELS
-  return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-#else
-  return false;
-#endif
-}
+/// True when this build of the library has `set` and this processor can run it.
+bool isKernelSetAvailable(KernelSet set);
 
 /// The widest set this processor runs.
-inline KernelSet bestKernelSet() {
-  return isKernelSetAvailable(KernelSet::Avx2Fma) ? KernelSet::Avx2Fma : KernelSet::Baseline;
-}
+KernelSet bestKernelSet();
 
 }  // namespace sinew

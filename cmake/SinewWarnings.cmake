@@ -8,16 +8,18 @@
 # -Werror with sanitizers. The regular build (scripts/test.sh, CI phase 1) is
 # the one that keeps the code warning-free.
 #
-# With SINEW_NATIVE on an AVX machine, GCC 12 reports -Warray-bounds inside
-# Eigen's AVX packet loads on Vec3s (model/ForceElements.cpp), a known false
-# positive of GCC 12 and later with Eigen 3.4 (GCC bug 106247, Eigen issue
-# 2506); there it stays a warning and does not fail the build.
+# With SINEW_NATIVE, GCC 12 reports false positives inside Eigen's wide code:
+# -Warray-bounds in its AVX packet loads on Vec3s (model/ForceElements.cpp; GCC
+# bug 106247, Eigen issue 2506) and, on AVX-512 machines, -Wmaybe-uninitialized
+# in avx512fintrin.h under Eigen's matrix product. There they stay warnings and
+# do not fail the build.
 function(sinew_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
   if(SINEW_WERROR AND NOT SINEW_SANITIZE)
     target_compile_options(${target} PRIVATE -Werror)
     if(SINEW_NATIVE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-      target_compile_options(${target} PRIVATE -Wno-error=array-bounds)
+      target_compile_options(${target} PRIVATE -Wno-error=array-bounds
+                                               -Wno-error=maybe-uninitialized)
     endif()
   endif()
 endfunction()

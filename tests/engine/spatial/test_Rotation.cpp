@@ -265,8 +265,11 @@ TEST_CASE("Rotation: quaternion round trip and agreement with aboutDirection") {
     CHECK(maxAbs(Rotation::fromQuaternion(qu).matrix() -
                  Rotation::aboutDirection(u, angle).matrix()) < 4e-15);
     CHECK(Rotation::aboutDirection(u, angle).orthonormalityError() < kOrthonormal);
+    // The direction is normalized: a scaled one gives the same rotation up to the
+    // rounding of the normalization (a few ulps; FMA, as in SINEW_NATIVE, rounds it
+    // differently from the scalar code).
     CHECK(maxAbs(Rotation::aboutDirection(2.5 * u, angle).matrix() -
-                 Rotation::aboutDirection(u, angle).matrix()) < 1e-15);
+                 Rotation::aboutDirection(u, angle).matrix()) < 4e-15);
   }
   // Every branch of Shepperd's method, including half turns where w = 0.
   const Vec3 oblique = Vec3(1, 2, 3).normalized();

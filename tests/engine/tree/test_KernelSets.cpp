@@ -74,8 +74,11 @@ TEST_CASE("the wider kernel set gives the baseline set's kinematics and dynamics
     base->getTree().calcMInvV(lb, v, MInvVb);
     CHECK(relativeError(MInvVw, MInvVb) <= 1e-12);
 
-    // And the rounding does differ somewhere: the sets are not the same code.
+#if !defined(__FMA__)
+    // And the rounding does differ: the sets are not the same code (unless the
+    // build's own flags have FMA, as with SINEW_NATIVE, where they may round alike).
     if (spec.name == "chain10") CHECK(sw.getUDot() != sb.getUDot());
+#endif
   }
 }
 

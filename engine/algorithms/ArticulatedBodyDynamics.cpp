@@ -12,6 +12,7 @@
 // P itself lives only while its body's inertia step runs.
 #include <cmath>
 
+#include "engine/algorithms/KernelDispatch.h"
 #include "engine/spatial/SmallKernels.h"
 #include "engine/tree/MultibodyTree.h"
 
@@ -44,17 +45,11 @@ struct Isa {};
 #include "engine/algorithms/ArticulatedBodyKernels.inc"
 }  // namespace avx2
 #pragma GCC pop_options
+#else
+namespace avx2 = baseline;  // setKernelSet never lets a tree ask for AVX2 here
 #endif
 
-// f(isa) with the tag of the kernels for `set`.
-template <class F>
-void withKernelSet(KernelSet set, F&& f) {
-#if SINEW_HAVE_AVX2_KERNELS
-  if (set == KernelSet::Avx2Fma) return f(avx2::Isa{});
-#endif
-  (void)set;
-  f(baseline::Isa{});
-}
+using Kernels = KernelDispatch<baseline::Isa, avx2::Isa>;
 
 }  // namespace
 
@@ -63,7 +58,7 @@ const ArticulatedInertiaCache& MultibodyTree::getArticulatedInertias(const State
   ArticulatedInertiaCache& cache = s.updCacheEntry(articulatedIndex_);
   if (s.isCacheEntryValid(articulatedIndex_)) return cache;
   const TreeCache& c = getCache(s);
-  withKernelSet(kernelSet_, [&](auto isa) {
+  Kernels::run(kernelSet_, [&](auto isa) {
     forEachMovingBodyTipToBase([&](const auto& mob, int b) {
       inertiaStep(isa, mob, bodies_[b], b, c.position, cache.bodies);
     });
@@ -89,7 +84,7 @@ void MultibodyTree::realizeAcceleration(const State& s, const Vector& mobilityFo
   const ForwardDynamicsPass pass{bodies_,          c.position,   c.velocity,
                                  ac,               c.acceleration, mobilityForces.data(),
                                  bodyForces_G,     udot.data(),  computeInertias};
-  withKernelSet(kernelSet_, [&](auto isa) {
+  Kernels::run(kernelSet_, [&](auto isa) {
     forEachMovingBodyTipToBase([&](const auto& mob, int b) { inwardStep(isa, mob, b, pass); });
     forEachMovingBodyBaseToTip([&](const auto& mob, int b) { outwardStep(isa, mob, b, pass); });
   });

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "engine/algorithms/KernelDispatch.h"
 #include "engine/spatial/SmallKernels.h"
 #include "engine/tree/MultibodyTree.h"
 
@@ -22,17 +23,11 @@ struct Isa {};
 #include "engine/algorithms/KinematicsKernels.inc"
 }  // namespace avx2
 #pragma GCC pop_options
+#else
+namespace avx2 = baseline;  // setKernelSet never lets a tree ask for AVX2 here
 #endif
 
-// f(isa) with the tag of the kernels for `set`.
-template <class F>
-void withKernelSet(KernelSet set, F&& f) {
-#if SINEW_HAVE_AVX2_KERNELS
-  if (set == KernelSet::Avx2Fma) return f(avx2::Isa{});
-#endif
-  (void)set;
-  f(baseline::Isa{});
-}
+using Kernels = KernelDispatch<baseline::Isa, avx2::Isa>;
 
 }  // namespace
 
@@ -43,7 +38,7 @@ void MultibodyTree::realizePosition(const State& s) const {
   // Ground's entries (body 0) keep the values the cache was made with (identity
   // pose, no velocity) and no pass writes them; nor those of the bodies welded
   // to Ground, which finalize() placed (placeFixedBodies).
-  withKernelSet(kernelSet_, [&](auto isa) {
+  Kernels::run(kernelSet_, [&](auto isa) {
     forEachMovingBodyBaseToTip([&](const auto& mob, int b) {
       const Body& body = bodies_[b];
       const int pin = std::is_same_v<std::decay_t<decltype(mob)>, PinMobilizer>
@@ -73,7 +68,7 @@ void MultibodyTree::realizeVelocity(const State& s) const {
   TreeCache& c = updCache(s);
   const double* q = s.getQ().data();
   const double* u = s.getU().data();
-  withKernelSet(kernelSet_, [&](auto isa) {
+  Kernels::run(kernelSet_, [&](auto isa) {
     forEachMovingBodyBaseToTip([&](const auto& mob, int b) {  // welded bodies stay at rest
       const Body& body = bodies_[b];
       velocityKernel(isa, mob, body, q, u, c.position[b], c.velocity[body.parent],

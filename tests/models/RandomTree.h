@@ -1,6 +1,7 @@
 #pragma once
 // Random trees that use every mobilizer kind, with random frames and mass
 // properties (fixed seeds), for the cross-checks between algorithms.
+#include <algorithm>
 #include <memory>
 
 #include "engine/math/LinearCombination.h"
@@ -11,6 +12,13 @@
 namespace sinew::testing {
 
 inline constexpr int kNumMobilizerKinds = static_cast<int>(std::variant_size_v<Mobilizer>);
+
+/// |a - b| / max(1, |b|): relative for large results, absolute near zero (the
+/// cross-checks' measure of agreement between two algorithms or kernel sets).
+template <class A, class B>
+double scaledError(const Eigen::MatrixBase<A>& a, const Eigen::MatrixBase<B>& b) {
+  return (a - b).norm() / std::max(1.0, b.norm());
+}
 
 /// A CustomJoint-like mobilizer of two coordinates: coupled rotations and a
 /// polynomial translation.

@@ -18,10 +18,6 @@ std::vector<ModelSpec> consistencyModels() {
   return models;
 }
 
-double relativeError(const Vector& a, const Vector& b) {
-  return (a - b).norm() / std::max(1.0, b.norm());
-}
-
 Vector randomVector(int n, unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> d(-1, 1);
@@ -49,7 +45,7 @@ TEST_CASE("ABA agrees with a mass-matrix solve and RNEA inverts it, for every mo
     const Matrix& M = tree.getMassMatrix(s);
     CHECK((M - M.transpose()).norm() <= 1e-12 * M.norm());
     const Vector udotFromM = M.ldlt().solve(-bias);
-    CHECK(relativeError(s.getUDot(), udotFromM) <= 1e-10);
+    CHECK(scaledError(s.getUDot(), udotFromM) <= 1e-10);
 
     Vector residual;
     tree.calcResidualForce(s, s.getUDot(), applied.mobilityForces, applied.bodyForces_G,
@@ -109,7 +105,7 @@ TEST_CASE("inverse dynamics of ABA's output returns the applied mobility forces"
   tree.realizeAcceleration(s, mobility, gravityOnly.bodyForces_G, udot);
   Vector required;  // forces needed beyond gravity to produce udot
   tree.calcResidualForce(s, udot, gravityOnly.mobilityForces, gravityOnly.bodyForces_G, required);
-  CHECK(relativeError(required, tau) <= 1e-10);
+  CHECK(scaledError(required, tau) <= 1e-10);
 }
 
 TEST_CASE("O(n) M*v and M^-1*v agree with the composite-rigid-body mass matrix") {
@@ -125,9 +121,9 @@ TEST_CASE("O(n) M*v and M^-1*v agree with the composite-rigid-body mass matrix")
     Vector Mv, MInvV;
     tree.calcMV(s, v, Mv);
     tree.calcMInvV(s, v, MInvV);
-    CHECK(relativeError(Mv, M * v) <= 1e-12);
-    CHECK(relativeError(MInvV, M.ldlt().solve(v)) <= 1e-10);
-    CHECK(relativeError(M * MInvV, v) <= 1e-10);
+    CHECK(scaledError(Mv, M * v) <= 1e-12);
+    CHECK(scaledError(MInvV, M.ldlt().solve(v)) <= 1e-10);
+    CHECK(scaledError(M * MInvV, v) <= 1e-10);
   }
 }
 

@@ -20,10 +20,6 @@ std::vector<ModelSpec> kernelSetModels() {
   return models;
 }
 
-double relativeError(const Eigen::Ref<const Vector>& a, const Eigen::Ref<const Vector>& b) {
-  return (a - b).norm() / std::max(1.0, b.norm());
-}
-
 // Every body's pose, velocity and acceleration, end to end.
 Vector bodyKinematics(const System& system, const State& s) {
   const MultibodyTree& tree = system.getTree();
@@ -57,10 +53,10 @@ TEST_CASE("the wider kernel set gives the baseline set's kinematics and dynamics
     sb.updU() = sw.getU();
     wide->realize(sw, Stage::Acceleration);
     base->realize(sb, Stage::Acceleration);
-    CHECK(relativeError(sw.getUDot(), sb.getUDot()) <= 1e-12);
-    CHECK(relativeError(bodyKinematics(*wide, sw), bodyKinematics(*base, sb)) <= 1e-12);
+    CHECK(scaledError(sw.getUDot(), sb.getUDot()) <= 1e-12);
+    CHECK(scaledError(bodyKinematics(*wide, sw), bodyKinematics(*base, sb)) <= 1e-12);
     for (int b = 0; b < wide->getTree().getNumBodies(); ++b)
-      CHECK(relativeError(wide->getTree().getBodyVelocity(sw, BodyIndex(b)),
+      CHECK(scaledError(wide->getTree().getBodyVelocity(sw, BodyIndex(b)),
                           base->getTree().getBodyVelocity(sb, BodyIndex(b))) <= 1e-12);
 
     // M^-1 v through the lazily cached articulated inertias (the inertia pass alone).
@@ -72,7 +68,7 @@ TEST_CASE("the wider kernel set gives the baseline set's kinematics and dynamics
     Vector MInvVw, MInvVb;
     wide->getTree().calcMInvV(lw, v, MInvVw);
     base->getTree().calcMInvV(lb, v, MInvVb);
-    CHECK(relativeError(MInvVw, MInvVb) <= 1e-12);
+    CHECK(scaledError(MInvVw, MInvVb) <= 1e-12);
 
 #if !defined(__FMA__)
     // And the rounding does differ: the sets are not the same code (unless the

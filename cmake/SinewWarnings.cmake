@@ -13,8 +13,12 @@
 # bug 106247, Eigen issue 2506) and, on AVX-512 machines, -Wmaybe-uninitialized
 # in avx512fintrin.h under Eigen's matrix product. There they stay warnings and
 # do not fail the build.
+#
+# -Wno-psabi: GCC and Clang note that a function passing a 32-byte vector
+# (engine/spatial/Lanes.h) has another ABI in SSE2 code than in AVX code. The
+# helpers that pass them are always inlined, so no such call exists.
 function(sinew_warnings target)
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wno-psabi)
   if(SINEW_WERROR AND NOT SINEW_SANITIZE)
     target_compile_options(${target} PRIVATE -Werror)
     if(SINEW_NATIVE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")

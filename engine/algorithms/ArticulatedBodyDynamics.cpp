@@ -13,6 +13,7 @@
 #include <cmath>
 
 #include "engine/algorithms/KernelDispatch.h"
+#include "engine/spatial/Lanes.h"
 #include "engine/spatial/SmallKernels.h"
 #include "engine/tree/MultibodyTree.h"
 
@@ -34,6 +35,7 @@ struct ForwardDynamicsPass {
 
 namespace baseline {
 struct Isa {};
+using L = Triple;
 #include "engine/algorithms/ArticulatedBodyKernels.inc"
 }  // namespace baseline
 
@@ -42,6 +44,7 @@ struct Isa {};
 #pragma GCC target("avx2,fma")
 namespace avx2 {
 struct Isa {};
+using L = Lanes4;
 #include "engine/algorithms/ArticulatedBodyKernels.inc"
 }  // namespace avx2
 #pragma GCC pop_options
@@ -98,31 +101,40 @@ void MultibodyTree::calcMInvV(const State& s, const Vector& v, Vector& MInvV) co
   const auto& ac = getArticulatedInertias(s).bodies;
   TreeCache& c = updCache(s);
   MInvV.resize(nu_);
-  auto& z = c.scratchForces;
-  auto& A = c.scratchMotions;
-  for (auto& zb : z) zb.setZero();
-  const SpatialVec none = SpatialVec::Zero();  // no Coriolis terms: M^-1 v, not forward dynamics
-  SpatialVec zPlus;
+  auto& z = c.scratchPaddedForces;
+  auto& A = c.scratchPaddedMotions;
+  for (auto& zb : z) zb = SpatialLanes{};
+  using L = baseline::L;
+  const SpatialOf<L> none = fromStorage<L>(SpatialLanes{});  // M^-1 v: no Coriolis terms
+  SpatialLanes zPlus;
   for (int b = getNumBodies() - 1; b >= 1; --b) {
     const Body& body = bodies_[b];
     if (body.fixedToGround) continue;
     const bool parentMoves = !body.parentFixedToGround;
     visitNu(body.mobilizer, [&](auto n) {
       baseline::biasForceKernel<decltype(n)::value>(body.nu, c.position[b], ac[b],
-                                                    v.data() + body.uStart, none, z[b], false,
+                                                    v.data() + body.uStart, none,
+                                                    fromStorage<L>(z[b]), false,
                                                     parentMoves, zPlus,
                                                     MInvV.data() + body.uStart);
     });
-    if (parentMoves) z[body.parent] += shiftForce(zPlus, c.position[b].p_PoBo_G);
+    if (!parentMoves) continue;
+    const SpatialOf<L> zb = fromStorage<L>(zPlus);
+    SpatialOf<L> zParent = fromStorage<L>(z[body.parent]);
+    zParent.w = zParent.w + zb.w + cross(load3<L>(c.position[b].p_PoBo_G.data()), zb.v);
+    zParent.v = zParent.v + zb.v;
+    toStorage(zParent, z[body.parent]);
   }
-  A[0].setZero();
+  A[0] = SpatialLanes{};
   for (int b = 1; b < getNumBodies(); ++b) {
     const Body& body = bodies_[b];
+    SpatialOf<L> Ab;
     visitNu(body.mobilizer, [&](auto n) {
       baseline::accelerationKernel<decltype(n)::value>(body.nu, c.position[b], ac[b],
-                                                       A[body.parent], none, false,
-                                                       MInvV.data() + body.uStart, A[b]);
+                                                       fromStorage<L>(A[body.parent]), none,
+                                                       false, MInvV.data() + body.uStart, Ab);
     });
+    toStorage(Ab, A[b]);
   }
 }
 

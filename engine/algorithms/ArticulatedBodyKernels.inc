@@ -2,7 +2,8 @@
 // ArticulatedBodyDynamics.cpp once per instruction set (engine/tree/KernelSet.h),
 // each time inside its own namespace, which also declares the tag type `Isa`
 // that the step functions take first (so that the drivers pick a set by
-// argument-dependent lookup). Not a header: it has no include guard on purpose.
+// argument-dependent lookup), and the register type `L` of engine/spatial/Lanes.h
+// that the set computes in. Not a header: it has no include guard on purpose.
 
 // A Pin whose axis passes through Bo (M's origin at Bo): H = [h; 0], so the
 // one-mobility kernels skip the linear part. The operators that visit by the
@@ -12,29 +13,24 @@ bool hasAxisAtBo(const Mob&, const Body& body) {
   return std::is_same_v<Mob, PinMobilizer> && body.MoIsBo;
 }
 
-// The shifts of a child's P+ into its parent's P, out of line: measured, the
-// inward step is faster (about 10% on chains) with them as calls of their own
-// than inlined into it.
-[[gnu::noinline]] void setShiftedPlus(const ArticulatedInertia& Pplus, const SpatialInertia& M,
-                                      const Vec3& p_PoBo, ArticulatedInertia& P) {
-  Pplus.setShiftedPlus(M, p_PoBo, P);
-}
-[[gnu::noinline]] void addShiftedTo(const ArticulatedInertia& Pplus, ArticulatedInertia& P,
-                                    const Vec3& p_PoBo) {
-  Pplus.addShiftedTo(P, p_PoBo);
-}
-
 // Inputs: the body's spatial inertia about Bo, its children's P+.
-// Output: P = M_Bo + sum over children of phi P+ phi^T (Featherstone 2008, Table 7.1).
+// Output: P = M_Bo + sum over children of phi P+ phi^T (Featherstone 2008, Table 7.1),
+// in the padded layout (engine/spatial/Lanes.h).
 SINEW_ALWAYS_INLINE void gatherArticulatedInertia(const Body& body,
                                                   const std::vector<BodyPositionCache>& pc,
                                                   const std::vector<BodyArticulatedCache>& ac,
-                                                  int b, ArticulatedInertia& P) {
+                                                  int b, PaddedArticulatedInertia& P) {
   const std::vector<BodyIndex>& children = body.children;
-  if (children.empty()) return P.assign(pc[b].M_Bo_G);
-  setShiftedPlus(ac[children[0]].Pplus, pc[b].M_Bo_G, pc[children[0]].p_PoBo_G, P);
+  if (children.empty()) return setSpatialInertia<L>(pc[b].M_Bo_G, P);
+  shiftInto<L, false>(ac[children[0]].Pplus, load3<L>(pc[children[0]].p_PoBo_G.data()), P,
+                      &pc[b].M_Bo_G);
   for (size_t k = 1; k < children.size(); ++k)
-    addShiftedTo(ac[children[k]].Pplus, P, pc[children[k]].p_PoBo_G);
+    shiftInto<L, true>(ac[children[k]].Pplus, load3<L>(pc[children[k]].p_PoBo_G.data()), P);
+}
+
+// Column j of H_GB, padded.
+SINEW_ALWAYS_INLINE SpatialOf<L> mobilityColumn(const BodyPositionCache& pc, int j) {
+  return load6<L>(pc.H_GB.col(j).data());
 }
 
 // D^-1 for the joint inertia D = H^T P H (symmetric positive definite): Eigen's
@@ -82,52 +78,47 @@ SINEW_ALWAYS_INLINE void invertJointInertia(const JointSquare<N>& D, Out&& DInv)
 }
 
 // Inputs: P, H. Outputs: D^-1, G = P H D^-1 and, when the parent is a body
-// (Ground reads nothing), P+ = P - G H^T P, what the parent sees through the joint.
+// (Ground reads nothing), P+ = P - G H^T P, what the parent sees through the joint:
+// with Y = P H (column by column), D = H^T Y and P+ = P - sum over k of G_k Y_k^T.
 template <int N>
-void articulatedKernelMobile(int nu, const BodyPositionCache& pc, const ArticulatedInertia& P,
-                             BodyArticulatedCache& ac, bool formPplus) {
-  const auto H = firstColumns<N>(pc.H_GB, nu);
-  JointMatrix<N> PH(6, nu);
-  PH.template topRows<3>().noalias() = P.A * H.template topRows<3>();
-  PH.template topRows<3>().noalias() += P.B * H.template bottomRows<3>();
-  PH.template bottomRows<3>().noalias() = P.B.transpose() * H.template topRows<3>();
-  PH.template bottomRows<3>().noalias() += P.C * H.template bottomRows<3>();
-  const JointSquare<N> D = H.transpose() * PH;
+void articulatedKernelMobile(int nu, const BodyPositionCache& pc,
+                             const PaddedArticulatedInertia& P, BodyArticulatedCache& ac,
+                             bool formPplus) {
+  SpatialOf<L> H[kMaxOf<N>], Y[kMaxOf<N>], G[kMaxOf<N>];
+  for (int j = 0; j < nu; ++j) {
+    H[j] = mobilityColumn(pc, j);
+    Y[j] = multiply(P, H[j]);
+  }
+  JointSquare<N> D(nu, nu);
+  for (int j = 0; j < nu; ++j)
+    for (int i = 0; i <= j; ++i) D(i, j) = D(j, i) = dot(H[i], Y[j]);
   auto DInv = leadingBlock<N>(ac.DInv, nu);
   invertJointInertia<N>(D, DInv);
-  auto G = firstColumns<N>(ac.G, nu);
-  G.noalias() = PH * DInv;
+  for (int j = 0; j < nu; ++j) {
+    G[j] = DInv(0, j) * Y[0];
+    for (int k = 1; k < nu; ++k) G[j] = G[j] + DInv(k, j) * Y[k];
+    toStorage(G[j], ac.G[j]);
+  }
   if (!formPplus) return;
-  ac.Pplus.A.noalias() = P.A - G.template topRows<3>() * PH.template topRows<3>().transpose();
-  ac.Pplus.B.noalias() = P.B - G.template topRows<3>() * PH.template bottomRows<3>().transpose();
-  ac.Pplus.C.noalias() =
-      P.C - G.template bottomRows<3>() * PH.template bottomRows<3>().transpose();
+  downdate(P, G[0], Y[0], ac.Pplus);
+  for (int k = 1; k < nu; ++k) downdate(ac.Pplus, G[k], Y[k], ac.Pplus);
+  symmetrize<L>(ac.Pplus);
 }
 
 // The same for one mobility (Pin, Slider, Screw): y = P h, D = h^T y, G = y / D,
-// and P+ = P - y y^T / D, a symmetric rank-1 downdate (Featherstone 2008, Table 7.1).
+// and P+ = P - y y^T / D, a rank-1 downdate (Featherstone 2008, Table 7.1). Every
+// P+ is exactly symmetric, as the inertias it is shifted into.
 // A Pin whose axis passes through Bo (axisAtBo) has no linear part, which halves y = P h.
 SINEW_ALWAYS_INLINE void articulatedKernelOne(const BodyPositionCache& pc,
-                                              const ArticulatedInertia& P,
+                                              const PaddedArticulatedInertia& P,
                                               BodyArticulatedCache& ac, bool formPplus,
                                               bool axisAtBo) {
-  const Vec3 ha = pc.H_GB.col(0).head<3>(), hl = pc.H_GB.col(0).tail<3>();
-  Vec3 ya = mulSymmetric(P.A, ha), yl = mulTransposed(P.B, ha);
-  double D = ha.dot(ya);
-  if (!axisAtBo) {
-    ya += mul(P.B, hl);
-    yl += mulSymmetric(P.C, hl);
-    D = ha.dot(ya) + hl.dot(yl);
-  }
-  const double DInv = 1.0 / D;
-  const Vec3 ga = DInv * ya, gl = DInv * yl;
+  const SpatialOf<L> h = mobilityColumn(pc, 0);
+  const SpatialOf<L> y = axisAtBo ? multiplyAngular(P, h.w) : multiply(P, h);
+  const double DInv = 1.0 / (axisAtBo ? dot(h.w, y.w) : dot(h, y));
   ac.DInv(0, 0) = DInv;
-  ac.G.col(0).head<3>() = ga;
-  ac.G.col(0).tail<3>() = gl;
-  if (!formPplus) return;
-  symmetricDowndate(P.A, ga, ya, ac.Pplus.A);
-  downdate(P.B, ga, yl, ac.Pplus.B);
-  symmetricDowndate(P.C, gl, yl, ac.Pplus.C);
+  toStorage(DInv * y, ac.G[0]);
+  if (formPplus) downdateOne(P, y, DInv, ac.Pplus);
 }
 
 // The articulated-inertia step of body b, by its number of mobilities: gathers
@@ -140,7 +131,7 @@ SINEW_ALWAYS_INLINE void articulatedStep(const Body& body,
   if constexpr (N == Eigen::Dynamic) {  // a function-based mobilizer: often one mobility
     if (body.nu == 1) return articulatedStep<1>(body, pc, ac, b, false);
   }
-  ArticulatedInertia P{ArticulatedInertia::Unset{}};
+  PaddedArticulatedInertia P;
   gatherArticulatedInertia(body, pc, ac, b, P);
   const bool formPplus = !body.parentFixedToGround;
   if constexpr (N == 0) {
@@ -154,18 +145,17 @@ SINEW_ALWAYS_INLINE void articulatedStep(const Body& body,
 
 // Inputs: the body's gyroscopic force b, applied force F, the children's z+.
 // Output: w = b - F + sum over children of phi z+ (z without its P a term).
-SINEW_ALWAYS_INLINE SpatialVec gatherBiasForce(const Body& body,
-                                               const std::vector<BodyPositionCache>& pc,
-                                               const SpatialVec& gyroscopic, const SpatialVec& F,
-                                               const std::vector<BodyAccelerationCache>& acc) {
-  Vec3 ww = gyroscopic.head<3>() - F.head<3>();
-  Vec3 wv = gyroscopic.tail<3>() - F.tail<3>();
+SINEW_ALWAYS_INLINE SpatialOf<L> gatherBiasForce(const Body& body,
+                                                 const std::vector<BodyPositionCache>& pc,
+                                                 const SpatialVec& gyroscopic, const SpatialVec& F,
+                                                 const std::vector<BodyAccelerationCache>& acc) {
+  SpatialOf<L> w = load6<L>(gyroscopic.data()) - load6<L>(F.data());
   for (BodyIndex child : body.children) {
-    const SpatialVec& zc = acc[child].zPlus;
-    ww += zc.head<3>() + pc[child].p_PoBo_G.cross(zc.tail<3>());
-    wv += zc.tail<3>();
+    const SpatialOf<L> zc = fromStorage<L>(acc[child].zPlus);
+    w.w = w.w + zc.w + cross(load3<L>(pc[child].p_PoBo_G.data()), zc.v);
+    w.v = w.v + zc.v;
   }
-  return spatialVec(ww, wv);
+  return w;
 }
 
 // Inward step of the bias-force pass (see the top of the file): eps' = tau - H^T w,
@@ -173,29 +163,29 @@ SINEW_ALWAYS_INLINE SpatialVec gatherBiasForce(const Body& body,
 template <int N>
 SINEW_ALWAYS_INLINE void biasForceKernel(int nu, const BodyPositionCache& pc,
                                          const BodyArticulatedCache& ac, const double* tau,
-                                         const SpatialVec& coriolis, const SpatialVec& w,
-                                         bool axisAtBo, bool formZplus, SpatialVec& zPlus,
+                                         const SpatialOf<L>& coriolis, const SpatialOf<L>& w,
+                                         bool axisAtBo, bool formZplus, SpatialLanes& zPlus,
                                          double* nuOut) {
   if constexpr (N == Eigen::Dynamic) {
     if (nu == 1)
       return biasForceKernel<1>(1, pc, ac, tau, coriolis, w, false, formZplus, zPlus, nuOut);
   }
   if constexpr (N == 0) {
-    if (formZplus) zPlus = ac.Pplus * coriolis + w;
+    if (formZplus) toStorage(multiply(ac.Pplus, coriolis) + w, zPlus);
   } else if constexpr (N == 1) {
-    const auto h = pc.H_GB.col(0);
-    const double hw = axisAtBo ? h.head<3>().dot(w.head<3>()) : h.dot(w);
-    const double eps = tau[0] - hw;
+    const SpatialOf<L> h = mobilityColumn(pc, 0);
+    const double eps = tau[0] - (axisAtBo ? dot(h.w, w.w) : dot(h, w));
     nuOut[0] = ac.DInv(0, 0) * eps;
-    if (formZplus) zPlus = ac.Pplus * coriolis + w + eps * ac.G.col(0);
+    if (formZplus)
+      toStorage(multiply(ac.Pplus, coriolis) + w + eps * fromStorage<L>(ac.G[0]), zPlus);
   } else {
-    const auto H = firstColumns<N>(pc.H_GB, nu);
-    const Eigen::Map<const JointVector<N>> tauB(tau, nu);
-    const JointVector<N> eps = tauB - H.transpose() * w;
+    JointVector<N> eps(nu);
+    for (int j = 0; j < nu; ++j) eps(j) = tau[j] - dot(mobilityColumn(pc, j), w);
     Eigen::Map<JointVector<N>>(nuOut, nu).noalias() = leadingBlock<N>(ac.DInv, nu) * eps;
     if (!formZplus) return;
-    zPlus = ac.Pplus * coriolis + w;
-    zPlus.noalias() += firstColumns<N>(ac.G, nu) * eps;
+    SpatialOf<L> z = multiply(ac.Pplus, coriolis) + w;
+    for (int j = 0; j < nu; ++j) z = z + eps(j) * fromStorage<L>(ac.G[j]);
+    toStorage(z, zPlus);
   }
 }
 
@@ -203,32 +193,32 @@ SINEW_ALWAYS_INLINE void biasForceKernel(int nu, const BodyPositionCache& pc,
 template <int N>
 SINEW_ALWAYS_INLINE void accelerationKernel(int nu, const BodyPositionCache& pc,
                                             const BodyArticulatedCache& ac,
-                                            const SpatialVec& A_parent,
-                                            const SpatialVec& coriolis, bool axisAtBo,
-                                            double* udotB, SpatialVec& A) {
+                                            const SpatialOf<L>& A_parent,
+                                            const SpatialOf<L>& coriolis, bool axisAtBo,
+                                            double* udotB, SpatialOf<L>& A) {
   if constexpr (N == Eigen::Dynamic) {
     if (nu == 1) return accelerationKernel<1>(1, pc, ac, A_parent, coriolis, false, udotB, A);
   }
-  const Vec3 Aw = A_parent.head<3>() + coriolis.head<3>();
-  const Vec3 Av = A_parent.tail<3>() + A_parent.head<3>().cross(pc.p_PoBo_G) + coriolis.tail<3>();
-  if constexpr (N == 1) {
-    const auto g = ac.G.col(0);
-    const double udot = udotB[0] - (g.head<3>().dot(Aw) + g.tail<3>().dot(Av));
-    udotB[0] = udot;
-    const auto h = pc.H_GB.col(0);
-    A.head<3>() = Aw + udot * h.head<3>();
-    A.tail<3>() = axisAtBo ? Av : Vec3(Av + udot * h.tail<3>());
-  } else {
-    const SpatialVec Aa = spatialVec(Aw, Av);
+  const L p = load3<L>(pc.p_PoBo_G.data());
+  const SpatialOf<L> Aa{A_parent.w + coriolis.w, A_parent.v + cross(A_parent.w, p) + coriolis.v};
+  if constexpr (N == 0) {
     A = Aa;
-    if constexpr (N != 0) {
-      Eigen::Map<JointVector<N>> udot(udotB, nu);
-      udot.noalias() -= firstColumns<N>(ac.G, nu).transpose() * Aa;
-      A.noalias() += firstColumns<N>(pc.H_GB, nu) * udot;
+  } else if constexpr (N == 1) {
+    const double udot = udotB[0] - dot(fromStorage<L>(ac.G[0]), Aa);
+    udotB[0] = udot;
+    const SpatialOf<L> h = mobilityColumn(pc, 0);
+    A = axisAtBo ? SpatialOf<L>{Aa.w + udot * h.w, Aa.v} : Aa + udot * h;
+  } else {
+    double udot[kMaxOf<N>];
+    for (int j = 0; j < nu; ++j) udot[j] = udotB[j] - dot(fromStorage<L>(ac.G[j]), Aa);
+    SpatialOf<L> a = Aa;
+    for (int j = 0; j < nu; ++j) {
+      udotB[j] = udot[j];
+      a = a + udot[j] * mobilityColumn(pc, j);
     }
+    A = a;
   }
 }
-
 
 // The inward step of forward dynamics for body b: its articulated inertia when
 // the pass computes them (else the cache's), then w, nu' and z+ (see the top).
@@ -240,10 +230,10 @@ void inwardStep(Isa, const Mob& mob, int b, const ForwardDynamicsPass& pass) {
   if (pass.computeInertias)
     articulatedStep<N>(body, pass.position, pass.articulated, b, axisAtBo);
   const BodyVelocityCache& vc = pass.velocity[b];
-  const SpatialVec w = gatherBiasForce(body, pass.position, vc.gyroscopic_G, pass.bodyForces_G[b],
-                                       pass.acceleration);
+  const SpatialOf<L> w = gatherBiasForce(body, pass.position, vc.gyroscopic_G,
+                                         pass.bodyForces_G[b], pass.acceleration);
   biasForceKernel<N>(body.nu, pass.position[b], pass.articulated[b], pass.tau + body.uStart,
-                     vc.coriolis_G, w, axisAtBo, !body.parentFixedToGround,
+                     load6<L>(vc.coriolis_G.data()), w, axisAtBo, !body.parentFixedToGround,
                      pass.acceleration[b].zPlus, pass.udot + body.uStart);
 }
 
@@ -258,8 +248,12 @@ void inertiaStep(Isa, const Mob& mob, const Body& body, int b,
 template <class Mob>
 void outwardStep(Isa, const Mob& mob, int b, const ForwardDynamicsPass& pass) {
   const Body& body = pass.bodies[b];
+  SpatialOf<L> A;
   accelerationKernel<Mob::kNu>(body.nu, pass.position[b], pass.articulated[b],
-                               pass.acceleration[body.parent].A_GB, pass.velocity[b].coriolis_G,
-                               hasAxisAtBo(mob, body), pass.udot + body.uStart,
-                               pass.acceleration[b].A_GB);
+                               fromStorage<L>(pass.acceleration[body.parent].A_GB_padded),
+                               load6<L>(pass.velocity[b].coriolis_G.data()),
+                               hasAxisAtBo(mob, body), pass.udot + body.uStart, A);
+  BodyAccelerationCache& out = pass.acceleration[b];
+  store6(A, out.A_GB.data());
+  toStorage(A, out.A_GB_padded);
 }

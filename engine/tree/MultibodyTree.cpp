@@ -118,6 +118,8 @@ void MultibodyTree::finalize(StateLayout& layout) {
   cache.acceleration.resize(n);
   cache.scratchForces.resize(n);
   cache.scratchMotions.resize(n);
+  cache.scratchPaddedForces.resize(n);
+  cache.scratchPaddedMotions.resize(n);
   cache.scratchInertias.resize(n);
   cache.epsilon = Vector::Zero(nu_);
   placeFixedBodies(cache.position);  // every State starts from these poses

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "engine/spatial/Inertia.h"
+#include "engine/spatial/Lanes.h"
 #include "engine/tree/JointMatrix.h"
 
 namespace sinew {
@@ -28,15 +29,17 @@ struct BodyVelocityCache {
 /// Articulated-body inertias: functions of q only, so cached lazily at Position.
 /// P itself (the subtree's articulated inertia at Bo) is not kept: the passes
 /// need only what it gives the parent and the mobilities.
+/// Padded (engine/spatial/Lanes.h), the layout the forward-dynamics kernels compute in.
 struct BodyArticulatedCache {
-  ArticulatedInertia Pplus;   ///< P as seen through the mobilizer (tau-bar P)
-  Matrix6x6 G = Matrix6x6::Zero();     ///< P H D^-1 (first nu columns)
+  PaddedArticulatedInertia Pplus{};    ///< P as seen through the mobilizer (tau-bar P)
+  SpatialLanes G[kMaxMobilities]{};    ///< columns of P H D^-1 (first nu)
   Matrix6x6 DInv = Matrix6x6::Zero();  ///< (H^T P H)^-1 (leading nu x nu)
 };
 
 struct BodyAccelerationCache {
   SpatialVec A_GB = SpatialVec::Zero();
-  SpatialVec zPlus = SpatialVec::Zero();  ///< bias force z at Bo, seen through the mobilizer
+  SpatialLanes A_GB_padded{};  ///< the same, as the children's outward steps read it
+  SpatialLanes zPlus{};        ///< bias force z at Bo, seen through the mobilizer
 };
 
 struct TreeCache {
@@ -46,6 +49,8 @@ struct TreeCache {
   std::vector<BodyAccelerationCache> acceleration;
   std::vector<SpatialVec> scratchForces;   ///< per-body workspace for the operators
   std::vector<SpatialVec> scratchMotions;
+  std::vector<SpatialLanes> scratchPaddedForces;  ///< the same, padded, for M^-1 v
+  std::vector<SpatialLanes> scratchPaddedMotions;
   std::vector<ArticulatedInertia> scratchInertias;  ///< composite inertias for calcM
   Vector epsilon;                          ///< per-mobility workspace (size nu)
 };

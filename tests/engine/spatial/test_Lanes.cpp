@@ -131,7 +131,8 @@ TEST_CASE_TEMPLATE("Lanes: cross and dot products, and the zero pad", L, Lanes4,
     toStorage(cross(load3<L>(a.data()), load3<L>(b.data())), stored);
     const Vec3 c(stored[0], stored[1], stored[2]);
     CHECK((c - a.cross(b)).norm() < 1e-15);
-    CHECK(stored[3] == 0);
+    const double pad = stored[3];
+    CHECK(pad == 0);
     CHECK(dot(load3<L>(a.data()), load3<L>(b.data())) == doctest::Approx(a.dot(b)).epsilon(1e-15));
   }
   // The over-reading loads take exactly three entries and zero the pad.

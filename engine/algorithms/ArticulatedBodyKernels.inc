@@ -34,8 +34,8 @@ SINEW_ALWAYS_INLINE SpatialOf<L> mobilityColumn(const BodyPositionCache& pc, int
 }
 
 // D^-1 for the joint inertia D = H^T P H (symmetric positive definite): Eigen's
-// closed forms up to 4x4; above (Free: 6x6) a Cholesky factor D = L L^T, L^-1
-// by forward substitution and D^-1 = L^-T L^-1, in plain loops of fixed size
+// closed forms up to 4x4; above (Free: 6x6) a Cholesky factor D = L L^T
+// (`factor`), L^-1 by forward substitution and D^-1 = L^-T L^-1, in plain loops of fixed size
 // (Eigen's general inverse and its Cholesky solve go through dynamic-size
 // kernels). A D that is not positive definite (a degenerate H) takes Eigen's
 // general inverse, so that it fails as before.
@@ -45,33 +45,33 @@ SINEW_ALWAYS_INLINE void invertJointInertia(const JointSquare<N>& D, Out&& DInv)
     DInv = D.inverse();
   } else {
     const int n = static_cast<int>(D.rows());
-    JointSquare<N> L = JointSquare<N>::Zero(n, n), LInv = JointSquare<N>::Zero(n, n);
+    JointSquare<N> factor = JointSquare<N>::Zero(n, n), factorInv = JointSquare<N>::Zero(n, n);
     for (int j = 0; j < n; ++j) {
       double d = D(j, j);
-      for (int k = 0; k < j; ++k) d -= L(j, k) * L(j, k);
+      for (int k = 0; k < j; ++k) d -= factor(j, k) * factor(j, k);
       if (!(d > 0)) {
         DInv = D.inverse();
         return;
       }
-      L(j, j) = std::sqrt(d);
+      factor(j, j) = std::sqrt(d);
       for (int i = j + 1; i < n; ++i) {
         double x = D(i, j);
-        for (int k = 0; k < j; ++k) x -= L(i, k) * L(j, k);
-        L(i, j) = x / L(j, j);
+        for (int k = 0; k < j; ++k) x -= factor(i, k) * factor(j, k);
+        factor(i, j) = x / factor(j, j);
       }
     }
     for (int j = 0; j < n; ++j) {
-      LInv(j, j) = 1.0 / L(j, j);
+      factorInv(j, j) = 1.0 / factor(j, j);
       for (int i = j + 1; i < n; ++i) {
         double x = 0;
-        for (int k = j; k < i; ++k) x -= L(i, k) * LInv(k, j);
-        LInv(i, j) = x / L(i, i);
+        for (int k = j; k < i; ++k) x -= factor(i, k) * factorInv(k, j);
+        factorInv(i, j) = x / factor(i, i);
       }
     }
     for (int j = 0; j < n; ++j)
       for (int i = j; i < n; ++i) {
         double x = 0;
-        for (int k = i; k < n; ++k) x += LInv(k, i) * LInv(k, j);
+        for (int k = i; k < n; ++k) x += factorInv(k, i) * factorInv(k, j);
         DInv(i, j) = DInv(j, i) = x;
       }
   }

@@ -46,7 +46,9 @@ SINEW_ALWAYS_INLINE Triple operator-(const Triple& a, const Triple& b) {
 SINEW_ALWAYS_INLINE Triple operator*(const Triple& a, const Triple& b) {
   return {a.x * b.x, a.y * b.y, a.z * b.z};
 }
-SINEW_ALWAYS_INLINE Triple operator*(double s, const Triple& a) { return {s * a.x, s * a.y, s * a.z}; }
+SINEW_ALWAYS_INLINE Triple operator*(double s, const Triple& a) {
+  return {s * a.x, s * a.y, s * a.z};
+}
 
 // Loads, stores and lane access, for each register type.
 template <class L>

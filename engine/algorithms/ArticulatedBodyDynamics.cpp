@@ -119,11 +119,9 @@ void MultibodyTree::calcMInvV(const State& s, const Vector& v, Vector& MInvV) co
                                                     MInvV.data() + body.uStart);
     });
     if (!parentMoves) continue;
-    const SpatialOf<L> zb = fromStorage<L>(zPlus);
-    SpatialOf<L> zParent = fromStorage<L>(z[body.parent]);
-    zParent.w = zParent.w + zb.w + cross(load3<L>(c.position[b].p_PoBo_G.data()), zb.v);
-    zParent.v = zParent.v + zb.v;
-    toStorage(zParent, z[body.parent]);
+    const SpatialOf<L> zShifted =
+        shiftForce(fromStorage<L>(zPlus), load3<L>(c.position[b].p_PoBo_G.data()));
+    toStorage(fromStorage<L>(z[body.parent]) + zShifted, z[body.parent]);
   }
   A[0] = SpatialLanes{};
   for (int b = 1; b < getNumBodies(); ++b) {

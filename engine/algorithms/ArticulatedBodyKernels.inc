@@ -151,9 +151,7 @@ SINEW_ALWAYS_INLINE SpatialOf<L> gatherBiasForce(const Body& body,
                                                  const std::vector<BodyAccelerationCache>& acc) {
   SpatialOf<L> w = load6<L>(gyroscopic.data()) - load6<L>(F.data());
   for (BodyIndex child : body.children) {
-    const SpatialOf<L> zc = fromStorage<L>(acc[child].zPlus);
-    w.w = w.w + zc.w + cross(load3<L>(pc[child].p_PoBo_G.data()), zc.v);
-    w.v = w.v + zc.v;
+    w = w + shiftForce(fromStorage<L>(acc[child].zPlus), load3<L>(pc[child].p_PoBo_G.data()));
   }
   return w;
 }

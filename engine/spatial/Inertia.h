@@ -88,9 +88,6 @@ struct ArticulatedInertia {
   Mat33 C = Mat33::Zero();
 
   ArticulatedInertia() = default;
-  /// Leaves the blocks unset, for a P that is written whole next (the inward passes).
-  struct Unset {};
-  SINEW_ALWAYS_INLINE explicit ArticulatedInertia(Unset) : A(), B(), C() {}
 
   static ArticulatedInertia fromSpatialInertia(const SpatialInertia& M);
   /// *this = M, in place (the inward passes start every body from its own M).
@@ -104,20 +101,8 @@ struct ArticulatedInertia {
   /// phi(p) P phi(p)^T: the same articulated inertia taken about a point moved
   /// by -p, i.e. from child origin Bo to parent origin Po with p = p_PoBo.
   ArticulatedInertia shiftedToParent(const Vec3& p_PoBo) const;
-  /// parent += phi(p) P phi(p)^T, without temporaries (the inward passes).
-  SINEW_ALWAYS_INLINE void addShiftedTo(ArticulatedInertia& parent, const Vec3& p_PoBo) const {
-    shiftInto(parent, p_PoBo, nullptr);
-  }
-  /// out = M + phi(p) P phi(p)^T: a parent's own inertia and its first child's
-  /// contribution, written once (the inward passes).
-  SINEW_ALWAYS_INLINE void setShiftedPlus(const SpatialInertia& M, const Vec3& p_PoBo,
-                                          ArticulatedInertia& out) const {
-    shiftInto(out, p_PoBo, &M);
-  }
-
- private:
-  // out = (M, or out itself when M is null) + phi(p) P phi(p)^T.
-  void shiftInto(ArticulatedInertia& out, const Vec3& p_PoBo, const SpatialInertia* M) const;
+  /// parent += phi(p) P phi(p)^T, without temporaries (the mass-matrix pass).
+  SINEW_ALWAYS_INLINE void addShiftedTo(ArticulatedInertia& parent, const Vec3& p_PoBo) const;
 };
 
 inline ArticulatedInertia ArticulatedInertia::fromSpatialInertia(const SpatialInertia& M) {
@@ -136,10 +121,10 @@ SINEW_ALWAYS_INLINE void ArticulatedInertia::assign(const SpatialInertia& M) {
   setSymmetric(m, 0, 0, m, 0, m, C);
 }
 
-SINEW_ALWAYS_INLINE void ArticulatedInertia::shiftInto(ArticulatedInertia& parent, const Vec3& p,
-                                                    const SpatialInertia* M) const {
+SINEW_ALWAYS_INLINE void ArticulatedInertia::addShiftedTo(ArticulatedInertia& parent,
+                                                       const Vec3& p) const {
   // Reads: this P = [A B; B^T C] (A, C symmetric; only their upper triangles are
-  // read) and p = p_PoBo. Writes: parent (+)= phi(p) P phi(p)^T, i.e.
+  // read) and p = p_PoBo. Writes: parent += phi(p) P phi(p)^T, i.e.
   //   A' = A + px B^T - B px - px C px,  B' = B + px C,  C' = C  (see shiftedToParent).
   // With W = -(B + px C / 2) px the update of A is the symmetric A + W + W^T, and
   // products with px are cross products: (px M).col(j) = p x M.col(j),
@@ -162,19 +147,6 @@ SINEW_ALWAYS_INLINE void ArticulatedInertia::shiftInto(ArticulatedInertia& paren
   const double a01 = A(0, 1) + W0.y() + W1.x();
   const double a02 = A(0, 2) + W0.z() + W2.x();
   const double a12 = A(1, 2) + W1.z() + W2.y();
-  if (M) {  // parent = M + shifted P, with M = [I_O, m c x; -m c x, m 1]
-    const Mat33& I = M->I_O;
-    setSymmetric(I(0, 0) + a00, I(0, 1) + a01, I(0, 2) + a02, I(1, 1) + a11, I(1, 2) + a12,
-                 I(2, 2) + a22, parent.A);
-    const Vec3 mc = M->mass * M->c;
-    const Vec3 B0 = B.col(0) + pxC0, B1 = B.col(1) + pxC1, B2 = B.col(2) + pxC2;
-    parent.B.col(0) = Vec3(B0.x(), B0.y() + mc.z(), B0.z() - mc.y());
-    parent.B.col(1) = Vec3(B1.x() - mc.z(), B1.y(), B1.z() + mc.x());
-    parent.B.col(2) = Vec3(B2.x() + mc.y(), B2.y() - mc.x(), B2.z());
-    const double m = M->mass;
-    setSymmetric(C(0, 0) + m, C(0, 1), C(0, 2), C(1, 1) + m, C(1, 2), C(2, 2) + m, parent.C);
-    return;
-  }
   Mat33& Ap = parent.A;
   Ap(0, 0) += a00, Ap(1, 1) += a11, Ap(2, 2) += a22;
   Ap(0, 1) += a01, Ap(1, 0) += a01;

@@ -174,6 +174,11 @@ template <class L>
 SINEW_ALWAYS_INLINE double dot(const SpatialOf<L>& a, const SpatialOf<L>& b) {
   return sum3(a.w * b.w + a.v * b.v);
 }
+/// Force shift F_P = phi(p) F_B (see shiftForce in Spatial.h).
+template <class L>
+SINEW_ALWAYS_INLINE SpatialOf<L> shiftForce(const SpatialOf<L>& F_B, const L& p_PB) {
+  return {F_B.w + cross(p_PB, F_B.v), F_B.v};
+}
 /// Six contiguous doubles [w; v] (a SpatialVec, a column of H).
 template <class L>
 SINEW_ALWAYS_INLINE SpatialOf<L> load6(const double* x) {

@@ -106,7 +106,7 @@ void MultibodyTree::calcMInvV(const State& s, const Vector& v, Vector& MInvV) co
   for (auto& zb : z) zb = SpatialLanes{};
   using L = baseline::L;
   const SpatialOf<L> none = fromStorage<L>(SpatialLanes{});  // M^-1 v: no Coriolis terms
-  SpatialLanes zPlus;
+  SpatialLanes zPlus;  // at the parent's origin
   for (int b = getNumBodies() - 1; b >= 1; --b) {
     const Body& body = bodies_[b];
     if (body.fixedToGround) continue;
@@ -119,9 +119,7 @@ void MultibodyTree::calcMInvV(const State& s, const Vector& v, Vector& MInvV) co
                                                     MInvV.data() + body.uStart);
     });
     if (!parentMoves) continue;
-    const SpatialOf<L> zShifted =
-        shiftForce(fromStorage<L>(zPlus), load3<L>(c.position[b].p_PoBo_G.data()));
-    toStorage(fromStorage<L>(z[body.parent]) + zShifted, z[body.parent]);
+    toStorage(fromStorage<L>(z[body.parent]) + fromStorage<L>(zPlus), z[body.parent]);
   }
   A[0] = SpatialLanes{};
   for (int b = 1; b < getNumBodies(); ++b) {

@@ -13,7 +13,7 @@ bool hasAxisAtBo(const Mob&, const Body& body) {
   return std::is_same_v<Mob, PinMobilizer> && body.MoIsBo;
 }
 
-// Inputs: the body's spatial inertia about Bo, its children's P+.
+// Inputs: the body's spatial inertia about Bo, its children's phi P+ phi^T.
 // Output: P = M_Bo + sum over children of phi P+ phi^T (Featherstone 2008, Table 7.1),
 // in the padded layout (engine/spatial/Lanes.h).
 SINEW_ALWAYS_INLINE void gatherArticulatedInertia(const Body& body,
@@ -22,10 +22,8 @@ SINEW_ALWAYS_INLINE void gatherArticulatedInertia(const Body& body,
                                                   int b, PaddedArticulatedInertia& P) {
   const std::vector<BodyIndex>& children = body.children;
   if (children.empty()) return setSpatialInertia<L>(pc[b].M_Bo_G, P);
-  shiftInto<L, false>(ac[children[0]].Pplus, load3<L>(pc[children[0]].p_PoBo_G.data()), P,
-                      &pc[b].M_Bo_G);
-  for (size_t k = 1; k < children.size(); ++k)
-    shiftInto<L, true>(ac[children[k]].Pplus, load3<L>(pc[children[k]].p_PoBo_G.data()), P);
+  setSum<L>(pc[b].M_Bo_G, ac[children[0]].PplusAtParent, P);
+  for (size_t k = 1; k < children.size(); ++k) accumulate<L>(ac[children[k]].PplusAtParent, P);
 }
 
 // Column j of H_GB, padded.
@@ -78,8 +76,9 @@ SINEW_ALWAYS_INLINE void invertJointInertia(const JointSquare<N>& D, Out&& DInv)
 }
 
 // Inputs: P, H. Outputs: D^-1, G = P H D^-1 and, when the parent is a body
-// (Ground reads nothing), P+ = P - G H^T P, what the parent sees through the joint:
-// with Y = P H (column by column), D = H^T Y and P+ = P - sum over k of G_k Y_k^T.
+// (Ground reads nothing), P+ = P - G H^T P, what the parent sees through the joint,
+// shifted to the parent's origin: with Y = P H (column by column), D = H^T Y and
+// phi P+ phi^T = phi P phi^T - sum over k of (phi G_k) (phi Y_k)^T.
 template <int N>
 void articulatedKernelMobile(int nu, const BodyPositionCache& pc,
                              const PaddedArticulatedInertia& P, BodyArticulatedCache& ac,
@@ -100,14 +99,18 @@ void articulatedKernelMobile(int nu, const BodyPositionCache& pc,
     toStorage(G[j], ac.G[j]);
   }
   if (!formPplus) return;
-  downdate(P, G[0], Y[0], ac.Pplus);
-  for (int k = 1; k < nu; ++k) downdate(ac.Pplus, G[k], Y[k], ac.Pplus);
-  symmetrize<L>(ac.Pplus);
+  const L p = load3<L>(pc.p_PoBo_G.data());
+  PaddedArticulatedInertia& out = ac.PplusAtParent;
+  shiftInto<L, false>(P, p, out);
+  for (int k = 0; k < nu; ++k) downdate(out, shiftForce(G[k], p), shiftForce(Y[k], p), out);
+  symmetrize<L>(out);
 }
 
 // The same for one mobility (Pin, Slider, Screw): y = P h, D = h^T y, G = y / D,
-// and P+ = P - y y^T / D, a rank-1 downdate (Featherstone 2008, Table 7.1). Every
-// P+ is exactly symmetric, as the inertias it is shifted into.
+// and P+ = P - y y^T / D, a rank-1 downdate (Featherstone 2008, Table 7.1), which
+// the parent reads shifted: phi P+ phi^T = phi P phi^T - (phi y) (phi y)^T / D.
+// Shifting P rather than P+ takes the shift off the path from a child's P+ to
+// its parent's (it runs beside y, D and 1 / D). Every result is exactly symmetric.
 // A Pin whose axis passes through Bo (axisAtBo) has no linear part, which halves y = P h.
 SINEW_ALWAYS_INLINE void articulatedKernelOne(const BodyPositionCache& pc,
                                               const PaddedArticulatedInertia& P,
@@ -118,7 +121,11 @@ SINEW_ALWAYS_INLINE void articulatedKernelOne(const BodyPositionCache& pc,
   const double DInv = 1.0 / (axisAtBo ? dot(h.w, y.w) : dot(h, y));
   ac.DInv(0, 0) = DInv;
   toStorage(DInv * y, ac.G[0]);
-  if (formPplus) downdateOne(P, y, DInv, ac.Pplus);
+  if (!formPplus) return;
+  const L p = load3<L>(pc.p_PoBo_G.data());
+  PaddedArticulatedInertia shifted;
+  shiftInto<L, false>(P, p, shifted);
+  downdateOne(shifted, shiftForce(y, p), DInv, ac.PplusAtParent);
 }
 
 // The articulated-inertia step of body b, by its number of mobilities: gathers
@@ -135,7 +142,7 @@ SINEW_ALWAYS_INLINE void articulatedStep(const Body& body,
   gatherArticulatedInertia(body, pc, ac, b, P);
   const bool formPplus = !body.parentFixedToGround;
   if constexpr (N == 0) {
-    if (formPplus) ac[b].Pplus = P;
+    if (formPplus) shiftInto<L, false>(P, load3<L>(pc[b].p_PoBo_G.data()), ac[b].PplusAtParent);
   } else if constexpr (N == 1) {
     articulatedKernelOne(pc[b], P, ac[b], formPplus, axisAtBo);
   } else {
@@ -143,21 +150,20 @@ SINEW_ALWAYS_INLINE void articulatedStep(const Body& body,
   }
 }
 
-// Inputs: the body's gyroscopic force b, applied force F, the children's z+.
+// Inputs: the body's gyroscopic force b, applied force F, the children's phi z+.
 // Output: w = b - F + sum over children of phi z+ (z without its P a term).
-SINEW_ALWAYS_INLINE SpatialOf<L> gatherBiasForce(const Body& body,
-                                                 const std::vector<BodyPositionCache>& pc,
-                                                 const SpatialVec& gyroscopic, const SpatialVec& F,
+SINEW_ALWAYS_INLINE SpatialOf<L> gatherBiasForce(const Body& body, const SpatialVec& gyroscopic,
+                                                 const SpatialVec& F,
                                                  const std::vector<BodyAccelerationCache>& acc) {
   SpatialOf<L> w = load6<L>(gyroscopic.data()) - load6<L>(F.data());
-  for (BodyIndex child : body.children) {
-    w = w + shiftForce(fromStorage<L>(acc[child].zPlus), load3<L>(pc[child].p_PoBo_G.data()));
-  }
+  for (BodyIndex child : body.children) w = w + fromStorage<L>(acc[child].zPlusAtParent);
   return w;
 }
 
 // Inward step of the bias-force pass (see the top of the file): eps' = tau - H^T w,
-// nu' = D^-1 eps' into `nuOut` and, when the parent reads it, z+ = P+ a + w + G eps'.
+// nu' = D^-1 eps' into `nuOut` and, when the parent reads it, z+ = P+ a + w + G eps'
+// at the parent's origin: phi z+ = (phi P+ phi^T) a_P + phi (w + G eps'), with
+// a_P = phi^-T a the Coriolis acceleration seen at the parent's origin.
 template <int N>
 SINEW_ALWAYS_INLINE void biasForceKernel(int nu, const BodyPositionCache& pc,
                                          const BodyArticulatedCache& ac, const double* tau,
@@ -168,22 +174,26 @@ SINEW_ALWAYS_INLINE void biasForceKernel(int nu, const BodyPositionCache& pc,
     if (nu == 1)
       return biasForceKernel<1>(1, pc, ac, tau, coriolis, w, false, formZplus, zPlus, nuOut);
   }
+  const L p = load3<L>(pc.p_PoBo_G.data());
+  // phi (P+ a + w + G eps') with P+ a = phi^-1 (phi P+ phi^T) a_P
+  const auto zAtParent = [&](const SpatialOf<L>& wPlusGEps) {
+    return multiply(ac.PplusAtParent, shiftMotion(coriolis, p)) + shiftForce(wPlusGEps, p);
+  };
   if constexpr (N == 0) {
-    if (formZplus) toStorage(multiply(ac.Pplus, coriolis) + w, zPlus);
+    if (formZplus) toStorage(zAtParent(w), zPlus);
   } else if constexpr (N == 1) {
     const SpatialOf<L> h = mobilityColumn(pc, 0);
     const double eps = tau[0] - (axisAtBo ? dot(h.w, w.w) : dot(h, w));
     nuOut[0] = ac.DInv(0, 0) * eps;
-    if (formZplus)
-      toStorage(multiply(ac.Pplus, coriolis) + w + eps * fromStorage<L>(ac.G[0]), zPlus);
+    if (formZplus) toStorage(zAtParent(w + eps * fromStorage<L>(ac.G[0])), zPlus);
   } else {
-    JointVector<N> eps(nu);
+    JointVector<N> eps = JointVector<N>::Zero(nu);
     for (int j = 0; j < nu; ++j) eps(j) = tau[j] - dot(mobilityColumn(pc, j), w);
     Eigen::Map<JointVector<N>>(nuOut, nu).noalias() = leadingBlock<N>(ac.DInv, nu) * eps;
     if (!formZplus) return;
-    SpatialOf<L> z = multiply(ac.Pplus, coriolis) + w;
+    SpatialOf<L> z = w;
     for (int j = 0; j < nu; ++j) z = z + eps(j) * fromStorage<L>(ac.G[j]);
-    toStorage(z, zPlus);
+    toStorage(zAtParent(z), zPlus);
   }
 }
 
@@ -228,11 +238,11 @@ void inwardStep(Isa, const Mob& mob, int b, const ForwardDynamicsPass& pass) {
   if (pass.computeInertias)
     articulatedStep<N>(body, pass.position, pass.articulated, b, axisAtBo);
   const BodyVelocityCache& vc = pass.velocity[b];
-  const SpatialOf<L> w = gatherBiasForce(body, pass.position, vc.gyroscopic_G,
+  const SpatialOf<L> w = gatherBiasForce(body, vc.gyroscopic_G,
                                          pass.bodyForces_G[b], pass.acceleration);
   biasForceKernel<N>(body.nu, pass.position[b], pass.articulated[b], pass.tau + body.uStart,
                      load6<L>(vc.coriolis_G.data()), w, axisAtBo, !body.parentFixedToGround,
-                     pass.acceleration[b].zPlus, pass.udot + body.uStart);
+                     pass.acceleration[b].zPlusAtParent, pass.udot + body.uStart);
 }
 
 // The articulated-inertia step alone (M^-1 v and the lazy cache entry).

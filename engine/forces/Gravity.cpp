@@ -5,11 +5,13 @@ namespace sinew {
 void Gravity::calcForces(const MultibodyTree& tree, const State& s,
                          ForceAccumulator& forces) const {
   // Per body: f = m g at the mass center, i.e. [c x f; f] about Bo.
-  const TreeCache& c = tree.getCache(s);
-  const Vec3 g = g_G_;  // a local, so the stores below cannot alias it
+  // Locals, so that the stores below cannot alias them (or the tree's vectors).
+  const BodyPositionCache* position = tree.getCache(s).position.data();
+  const int numBodies = tree.getNumBodies();
+  const Vec3 g = g_G_;
   SpatialVec* F = forces.bodyForces_G.data();
-  for (int b = 1; b < tree.getNumBodies(); ++b) {
-    const SpatialInertia& M = c.position[b].M_Bo_G;
+  for (int b = 1; b < numBodies; ++b) {
+    const SpatialInertia& M = position[b].M_Bo_G;
     const Vec3 f = M.mass * g;
     F[b].head<3>() += M.c.cross(f);
     F[b].tail<3>() += f;

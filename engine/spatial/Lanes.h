@@ -179,6 +179,12 @@ template <class L>
 SINEW_ALWAYS_INLINE SpatialOf<L> shiftForce(const SpatialOf<L>& F_B, const L& p_PB) {
   return {F_B.w + cross(p_PB, F_B.v), F_B.v};
 }
+/// Motion shift: the motion [w; v] of point B seen at point P, p_PB = B - P:
+/// [w; v - w x p_PB] (see shiftVelocity in Spatial.h).
+template <class L>
+SINEW_ALWAYS_INLINE SpatialOf<L> shiftMotion(const SpatialOf<L>& V_B, const L& p_PB) {
+  return {V_B.w, V_B.v + cross(p_PB, V_B.w)};
+}
 /// Six contiguous doubles [w; v] (a SpatialVec, a column of H).
 template <class L>
 SINEW_ALWAYS_INLINE SpatialOf<L> load6(const double* x) {
@@ -233,18 +239,48 @@ SINEW_ALWAYS_INLINE SpatialOf<L> multiplyAngular(const PaddedArticulatedInertia&
   return {c0.w * a0 + c1.w * a1 + c2.w * a2, c0.v * a0 + c1.v * a1 + c2.v * a2};
 }
 
+/// Column j of [a]x for a padded a (lane 3 zero): a x e_j, from shuffles of a
+/// and -a (a vector built from scalars and zeros can compile to a vmovq that
+/// Valgrind 3.19 cannot decode, see lanes()).
+template <int j>
+SINEW_ALWAYS_INLINE Lanes4 crossMatrixColumn(const Lanes4& a) {
+  const Lanes4 n = -a;  // lanes 4..7 below; the zeros come from a's lane 3
+  if constexpr (j == 0) return __builtin_shufflevector(a, n, 3, 2, 5, 3);  // (0, az, -ay)
+  if constexpr (j == 1) return __builtin_shufflevector(a, n, 6, 3, 0, 3);  // (-az, 0, ax)
+  if constexpr (j == 2) return __builtin_shufflevector(a, n, 1, 4, 3, 3);  // (ay, -ax, 0)
+}
+template <int j>
+SINEW_ALWAYS_INLINE Triple crossMatrixColumn(const Triple& a) {
+  if constexpr (j == 0) return {0, a.z, -a.y};
+  if constexpr (j == 1) return {-a.z, 0, a.x};
+  if constexpr (j == 2) return {a.y, -a.x, 0};
+}
+
+/// m e_j, padded.
+template <class L, int j>
+SINEW_ALWAYS_INLINE L scaledUnit(double m) {
+  if constexpr (std::is_same_v<L, Lanes4>) {
+    return m * Lanes4{j == 0 ? 1.0 : 0.0, j == 1 ? 1.0 : 0.0, j == 2 ? 1.0 : 0.0, 0.0};
+  } else {
+    return Triple{j == 0 ? m : 0.0, j == 1 ? m : 0.0, j == 2 ? m : 0.0};
+  }
+}
+
 /// The columns of the spatial inertia M = [I_O, m [c]x; -m [c]x, m 1] (see SpatialInertia).
 template <class L>
 SINEW_ALWAYS_INLINE void spatialInertiaColumns(const SpatialInertia& M, SpatialOf<L> (&cols)[6]) {
   const double m = M.mass;
-  const double mx = m * M.c.x(), my = m * M.c.y(), mz = m * M.c.z();
+  const L mc = m * load3<L>(M.c.data());
+  const L mcx0 = crossMatrixColumn<0>(mc), mcx1 = crossMatrixColumn<1>(mc),
+          mcx2 = crossMatrixColumn<2>(mc);
+  const L zero{};
   const double* I = M.I_O.data();  // column-major; symmetric, so columns = rows
-  cols[0] = {load3Ahead<L>(I), lanes<L>(0, -mz, my)};
-  cols[1] = {load3Ahead<L>(I + 3), lanes<L>(mz, 0, -mx)};
-  cols[2] = {load3Behind<L>(I + 6), lanes<L>(-my, mx, 0)};
-  cols[3] = {lanes<L>(0, mz, -my), lanes<L>(m, 0, 0)};
-  cols[4] = {lanes<L>(-mz, 0, mx), lanes<L>(0, m, 0)};
-  cols[5] = {lanes<L>(my, -mx, 0), lanes<L>(0, 0, m)};
+  cols[0] = {load3Ahead<L>(I), zero - mcx0};
+  cols[1] = {load3Ahead<L>(I + 3), zero - mcx1};
+  cols[2] = {load3Behind<L>(I + 6), zero - mcx2};
+  cols[3] = {mcx0, scaledUnit<L, 0>(m)};
+  cols[4] = {mcx1, scaledUnit<L, 1>(m)};
+  cols[5] = {mcx2, scaledUnit<L, 2>(m)};
 }
 
 /// P = M.
@@ -254,6 +290,24 @@ SINEW_ALWAYS_INLINE void setSpatialInertia(const SpatialInertia& M, PaddedArticu
   spatialInertiaColumns<L>(M, cols);
 #pragma GCC unroll 6
   for (int j = 0; j < 6; ++j) toStorage(cols[j], P.col[j]);
+}
+
+/// out = M + Q.
+template <class L>
+SINEW_ALWAYS_INLINE void setSum(const SpatialInertia& M, const PaddedArticulatedInertia& Q,
+                                PaddedArticulatedInertia& out) {
+  SpatialOf<L> cols[6];
+  spatialInertiaColumns<L>(M, cols);
+#pragma GCC unroll 6
+  for (int j = 0; j < 6; ++j) toStorage(cols[j] + column<L>(Q, j), out.col[j]);
+}
+
+/// out += Q.
+template <class L>
+SINEW_ALWAYS_INLINE void accumulate(const PaddedArticulatedInertia& Q,
+                                    PaddedArticulatedInertia& out) {
+#pragma GCC unroll 6
+  for (int j = 0; j < 6; ++j) toStorage(column<L>(out, j) + column<L>(Q, j), out.col[j]);
 }
 
 // The baseline set's shift and downdate: scalar code, so they form only the 21

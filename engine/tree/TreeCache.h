@@ -31,7 +31,8 @@ struct BodyVelocityCache {
 /// need only what it gives the parent and the mobilities.
 /// Padded (engine/spatial/Lanes.h), the layout the forward-dynamics kernels compute in.
 struct BodyArticulatedCache {
-  PaddedArticulatedInertia Pplus{};    ///< P as seen through the mobilizer (tau-bar P)
+  /// phi P+ phi^T: P as seen through the mobilizer (tau-bar P), at the parent's origin
+  PaddedArticulatedInertia PplusAtParent{};
   SpatialLanes G[kMaxMobilities]{};    ///< columns of P H D^-1 (first nu)
   Matrix6x6 DInv = Matrix6x6::Zero();  ///< (H^T P H)^-1 (leading nu x nu)
 };
@@ -39,7 +40,7 @@ struct BodyArticulatedCache {
 struct BodyAccelerationCache {
   SpatialVec A_GB = SpatialVec::Zero();
   SpatialLanes A_GB_padded{};  ///< the same, as the children's outward steps read it
-  SpatialLanes zPlus{};        ///< bias force z at Bo, seen through the mobilizer
+  SpatialLanes zPlusAtParent{};  ///< bias force z seen through the mobilizer, at the parent's origin
 };
 
 struct TreeCache {

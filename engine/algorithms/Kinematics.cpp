@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "engine/algorithms/KernelDispatch.h"
+#include "engine/spatial/Lanes.h"
 #include "engine/spatial/SmallKernels.h"
 #include "engine/tree/MultibodyTree.h"
 
@@ -12,6 +13,7 @@ namespace {
 
 namespace baseline {
 struct Isa {};
+using L = Triple;
 #include "engine/algorithms/KinematicsKernels.inc"
 }  // namespace baseline
 
@@ -20,6 +22,7 @@ struct Isa {};
 #pragma GCC target("avx2,fma")
 namespace avx2 {
 struct Isa {};
+using L = Lanes4;
 #include "engine/algorithms/KinematicsKernels.inc"
 }  // namespace avx2
 #pragma GCC pop_options
@@ -38,27 +41,30 @@ void MultibodyTree::realizePosition(const State& s) const {
   // Ground's entries (body 0) keep the values the cache was made with (identity
   // pose, no velocity) and no pass writes them; nor those of the bodies welded
   // to Ground, which finalize() placed (placeFixedBodies).
+  SinCos* qSinCos = c.qSinCos.data();
   Kernels::run(kernelSet_, [&](auto isa) {
+    sinCosOfPins(isa, q, pinAngles_.data(), static_cast<int>(pinAngles_.size()), qSinCos);
     forEachMovingBodyBaseToTip([&](const auto& mob, int b) {
       const Body& body = bodies_[b];
       const int pin = std::is_same_v<std::decay_t<decltype(mob)>, PinMobilizer>
                           ? pinOnFixedParentOf_[b]
                           : -1;
       positionKernel(isa, mob, body, X_PFIsTranslation_[b],
-                     pin >= 0 ? &pinsOnFixedParent_[pin] : nullptr, q, c.position[body.parent],
-                     c.position[b]);
+                     pin >= 0 ? &pinsOnFixedParent_[pin] : nullptr, q, qSinCos,
+                     c.position[body.parent], c.position[b]);
     });
   });
 }
 
 void MultibodyTree::placeFixedBodies(std::vector<BodyPositionCache>& position) const {
   const Vector q = Vector::Zero(nq_);  // bodies welded to Ground read none of it
+  const std::vector<SinCos> qSinCos(nq_);  // of q = 0
   for (int b = 1; b < getNumBodies(); ++b) {
     const Body& body = bodies_[b];
     if (!body.fixedToGround) continue;
     std::visit([&](const auto& mob) {
       positionKernel(baseline::Isa{}, mob, body, X_PFIsTranslation_[b],
-                     static_cast<const PinOnFixedParent*>(nullptr), q.data(),
+                     static_cast<const PinOnFixedParent*>(nullptr), q.data(), qSinCos.data(),
                      position[body.parent], position[b]);
     }, body.mobilizer);
   }

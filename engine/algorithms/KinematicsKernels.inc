@@ -13,8 +13,11 @@ inline constexpr bool kHasConstantH =
 
 // X_GM = X_GF X_FM(q), through the kind's fast path when it has one.
 template <class Mob>
-Transform calcX_GM(const Mob& mob, const Rotation& R_GF, const Vec3& p_GF, const double* q) {
-  if constexpr (requires { mob.calcX_GM(R_GF, p_GF, q); })
+Transform calcX_GM(const Mob& mob, const Rotation& R_GF, const Vec3& p_GF, const double* q,
+                   const SinCos& pinAngle) {
+  if constexpr (std::is_same_v<Mob, PinMobilizer>)
+    return Transform(R_GF.postRotateAboutZ(pinAngle), p_GF);
+  else if constexpr (requires { mob.calcX_GM(R_GF, p_GF, q); })
     return mob.calcX_GM(R_GF, p_GF, q);
   else
     return Transform(R_GF, p_GF) * mob.calcX_FM(q);
@@ -71,17 +74,18 @@ SINEW_ALWAYS_INLINE void setSpatialInertiaInGround(const Body& body, BodyPositio
 template <class Mob>
 SINEW_ALWAYS_INLINE void placeBody(const Mob& mob, const Body& body, const Rotation& R_GF,
                                    const Vec3& p_PoFo_G, const double* qb,
-                                   const BodyPositionCache& parent, BodyPositionCache& out) {
+                                   const SinCos& pinAngle, const BodyPositionCache& parent,
+                                   BodyPositionCache& out) {
   const Vec3& p_GP = parent.X_GB.p();
   const Vec3 p_GF = p_GP + p_PoFo_G;
   if (body.MoIsBo) {  // X_GB = X_GM, or X_GM turned by the rotation X_MB
-    out.X_GB = calcX_GM(mob, R_GF, p_GF, qb);
+    out.X_GB = calcX_GM(mob, R_GF, p_GF, qb, pinAngle);
     if (!body.X_BMIsIdentity) out.X_GB.setR(out.X_GB.R() * body.X_MB.R());
     out.p_PoBo_G = out.X_GB.p() - p_GP;
     out.p_PoMo_G = out.p_PoBo_G;
     out.p_MoBo_G.setZero();
   } else {
-    const Transform X_GM = calcX_GM(mob, R_GF, p_GF, qb);
+    const Transform X_GM = calcX_GM(mob, R_GF, p_GF, qb, pinAngle);
     out.X_GB = X_GM * body.X_MB;
     out.p_MoBo_G = out.X_GB.p() - X_GM.p();
     out.p_PoMo_G = X_GM.p() - p_GP;
@@ -102,14 +106,135 @@ SINEW_ALWAYS_INLINE void placeBody(const Mob& mob, const Body& body, const Rotat
   setSpatialInertiaInGround(body, out);
 }
 
+// sin and cos of four angles at once (AVX2 set): sinCos's reduction and
+// series, lane by lane, with the quadrant chosen by masks. Four angles of which
+// one is beyond sinCos's range go to sinCos one by one.
+template <class V>
+SINEW_ALWAYS_INLINE void sinCosOfFour(const V& x, V& sine, V& cosine) {
+  using Bits = long long __attribute__((vector_size(32)));
+  const V absX = reinterpret_cast<V>(reinterpret_cast<Bits>(x) & 0x7fffffffffffffffLL);
+  const Bits inRange = absX <= 1e5;  // false for NaN
+  if (!(inRange[0] && inRange[1] && inRange[2] && inRange[3])) {
+    for (int i = 0; i < 4; ++i) {
+      const SinCos sc = sinCos(x[i]);
+      sine[i] = sc.sin, cosine[i] = sc.cos;
+    }
+    return;
+  }
+  constexpr double kTwoOverPi = 0.63661977236758134308;
+  constexpr double kHalfPi1 = 1.5707963267341256, kHalfPi2 = 6.077100506303966e-11,
+                   kHalfPi3 = 2.0222662487959506e-21;  // as sinCos's
+  constexpr double kRound = 6755399441055744.0;        // 1.5 * 2^52: adding it rounds
+  const V shifted = x * kTwoOverPi + kRound;
+  const V k = shifted - kRound;
+  const Bits kBits = reinterpret_cast<Bits>(shifted);  // k in the low bits
+  const V r = ((x - k * kHalfPi1) - k * kHalfPi2) - k * kHalfPi3;
+  const V r2 = r * r;
+  const V s =
+      r + r * r2 *
+              (-1.0 / 6 + r2 * (1.0 / 120 + r2 * (-1.0 / 5040 + r2 * (1.0 / 362880 +
+              r2 * (-1.0 / 39916800 + r2 * (1.0 / 6227020800 + r2 * (-1.0 / 1307674368000)))))));
+  const V c =
+      1.0 + r2 * (-0.5 + r2 * (1.0 / 24 + r2 * (-1.0 / 720 + r2 * (1.0 / 40320 +
+              r2 * (-1.0 / 3628800 + r2 * (1.0 / 479001600 + r2 * (-1.0 / 87178291200 +
+              r2 * (1.0 / 20922789888000))))))));
+  // angle = k pi/2 + r: odd k swaps sin r and cos r; k mod 4 of 2 or 3 negates
+  // the sine, of 1 or 2 the cosine (the sign bit flipped).
+  const Bits odd = -(kBits & 1);
+  const Bits sBits = reinterpret_cast<Bits>(s), cBits = reinterpret_cast<Bits>(c);
+  sine = reinterpret_cast<V>(((odd & cBits) | (~odd & sBits)) ^ ((kBits & 2) << 62));
+  cosine = reinterpret_cast<V>(((odd & sBits) | (~odd & cBits)) ^ (((kBits + 1) & 2) << 62));
+}
+
+// sin and cos of q[angles[i]] into out[angles[i]], i < n. Each sinCos is a long
+// chain of dependent operations; formed here, apart from the pass's chain from
+// parent to child, they overlap (and the AVX2 set forms four in one chain).
+inline void sinCosOfPins(Isa, const double* q, const int* angles, int n, SinCos* out) {
+  int i = 0;
+  if constexpr (std::is_same_v<L, Lanes4>) {
+    for (; i < n; i += 4) {  // the last four repeat the last angle as needed
+      const int a[4] = {angles[i], angles[std::min(i + 1, n - 1)],
+                        angles[std::min(i + 2, n - 1)], angles[std::min(i + 3, n - 1)]};
+      Lanes4 sine, cosine;
+      sinCosOfFour<Lanes4>(Lanes4{q[a[0]], q[a[1]], q[a[2]], q[a[3]]}, sine, cosine);
+      for (int k = 0; k < 4; ++k) out[a[k]] = SinCos{sine[k], cosine[k]};
+    }
+  }
+  for (; i < n; ++i) out[angles[i]] = sinCos(q[angles[i]]);
+}
+
+// A pose X = (R, p) as the AVX2 set loads and stores it: its 12 doubles (R by
+// columns, then p) as three 4-lane windows, always the same three, so that a
+// child's loads of its parent's pose are served by the parent's stores (a load
+// that straddles two stores waits for both to reach the cache).
+struct PaddedPose {
+  Lanes4 r0, r1, r2, p;  ///< R's columns and p, zero-padded
+};
+SINEW_ALWAYS_INLINE PaddedPose loadPose(const Transform& X) {
+  Lanes4 w0, w1, w2;
+  std::memcpy(&w0, X.storage(), sizeof w0);
+  std::memcpy(&w1, X.storage() + 4, sizeof w1);
+  std::memcpy(&w2, X.storage() + 8, sizeof w2);
+  const Lanes4 zero{};
+  return {__builtin_shufflevector(w0, zero, 0, 1, 2, 4),
+          __builtin_shufflevector(__builtin_shufflevector(w0, w1, 3, 4, 5, 5), zero, 0, 1, 2, 4),
+          __builtin_shufflevector(__builtin_shufflevector(w1, w2, 2, 3, 4, 4), zero, 0, 1, 2, 4),
+          __builtin_shufflevector(w2, zero, 1, 2, 3, 4)};
+}
+SINEW_ALWAYS_INLINE void storePose(const PaddedPose& X, Transform& out) {
+  const Lanes4 w0 = __builtin_shufflevector(X.r0, X.r1, 0, 1, 2, 4);
+  const Lanes4 w1 = __builtin_shufflevector(X.r1, X.r2, 1, 2, 4, 5);
+  const Lanes4 w2 = __builtin_shufflevector(X.r2, X.p, 2, 4, 5, 6);
+  double* data = out.updStorage();
+  std::memcpy(data, &w0, sizeof w0);
+  std::memcpy(data + 4, &w1, sizeof w1);
+  std::memcpy(data + 8, &w2, sizeof w2);
+}
+
+// Column j of R diag(d) R^T for R's padded columns r0, r1, r2: the sum over k
+// of d_k r_k (r_k)_j, each product formed as r_k (r_k)_j so that entries (i, j)
+// and (j, i) are the same operations on the same numbers (exactly symmetric).
+template <int j>
+SINEW_ALWAYS_INLINE Lanes4 rotatedDiagonalColumn(const PaddedPose& X, const Vec3& d) {
+  return (X.r0 * broadcast<j>(X.r0)) * d.x() + (X.r1 * broadcast<j>(X.r1)) * d.y() +
+         (X.r2 * broadcast<j>(X.r2)) * d.z();
+}
+
+// A Pin turning about Bo (MoIsBo, X_MB the identity, I_Bo_B diagonal) whose F
+// is the parent's frame translated by p_PF, in the AVX2 set's lanes:
+// R_GB = R_GP R(Z, q), p_GB = p_GP + R_GP p_PF, H = [R_GP z; 0], and the
+// spatial inertia from R_GB. p_MoBo and H's linear part stay the zeros the
+// cache was made with.
+SINEW_ALWAYS_INLINE void placePinAboutBo(const Body& body, const SinCos& sc,
+                                         const BodyPositionCache& parent,
+                                         BodyPositionCache& out) {
+  const PaddedPose P = loadPose(parent.X_GB);
+  const Vec3& p_PF = body.X_PF.p();
+  const Lanes4 p_PoBo = P.r0 * p_PF.x() + P.r1 * p_PF.y() + P.r2 * p_PF.z();
+  const PaddedPose X{sc.cos * P.r0 + sc.sin * P.r1, sc.cos * P.r1 - sc.sin * P.r0, P.r2,
+                     P.p + p_PoBo};
+  storePose(X, out.X_GB);
+  store3(p_PoBo, out.p_PoBo_G.data());
+  store3(p_PoBo, out.p_PoMo_G.data());
+  store3(P.r2, out.H_GB.col(0).data());
+  const Vec3& c_B = body.massProperties.p_BBc;
+  const Lanes4 c = X.r0 * c_B.x() + X.r1 * c_B.y() + X.r2 * c_B.z();
+  const Vec3 d = body.I_Bo_B.moments();
+  out.M_Bo_G.mass = body.massProperties.mass;
+  store3(c, out.M_Bo_G.c.data());
+  double* I_O = out.M_Bo_G.I_O.data();
+  store3(rotatedDiagonalColumn<0>(X, d), I_O);
+  store3(rotatedDiagonalColumn<1>(X, d), I_O + 3);
+  store3(rotatedDiagonalColumn<2>(X, d), I_O + 6);
+}
+
 // A Pin about Bo on a parent welded to Ground: R_GB from its linear form in q,
 // the origin and the axis as finalize() found them.
 template <class FixedPin>
 SINEW_ALWAYS_INLINE void placePinOnFixedParent(const FixedPin& pin, const Body& body,
-                                               const double* qb,
-                                               const BodyPositionCache& parent,
+                                               const SinCos& q, const BodyPositionCache& parent,
                                                BodyPositionCache& out) {
-  out.X_GB = Transform(pin.R_GB.at(sinCos(qb[0])), pin.p_GB);
+  out.X_GB = Transform(pin.R_GB.at(q), pin.p_GB);
   out.p_PoBo_G = pin.p_GB - parent.X_GB.p();
   out.p_PoMo_G = out.p_PoBo_G;
   out.p_MoBo_G.setZero();
@@ -124,19 +249,26 @@ SINEW_ALWAYS_INLINE void placePinOnFixedParent(const FixedPin& pin, const Body& 
 template <class Mob, class FixedPin>
 [[gnu::flatten]] void positionKernel(Isa, const Mob& mob, const Body& body, bool X_PFIsTranslation,
                                      const FixedPin* pinOnFixedParent, const double* q,
-                                     const BodyPositionCache& parent, BodyPositionCache& out) {
+                                     const SinCos* qSinCos, const BodyPositionCache& parent,
+                                     BodyPositionCache& out) {
   const double* qb = q + body.qStart;
+  const SinCos& sc = std::is_same_v<Mob, PinMobilizer> ? qSinCos[body.qStart] : SinCos{};
   if constexpr (std::is_same_v<Mob, PinMobilizer>) {
-    if (pinOnFixedParent) return placePinOnFixedParent(*pinOnFixedParent, body, qb, parent, out);
+    if (pinOnFixedParent) return placePinOnFixedParent(*pinOnFixedParent, body, sc, parent, out);
+    if constexpr (std::is_same_v<L, Lanes4>) {
+      if (body.MoIsBo && body.X_BMIsIdentity && body.I_Bo_BIsDiagonal &&
+          (body.X_PFIsIdentity || X_PFIsTranslation))
+        return placePinAboutBo(body, sc, parent, out);
+    }
   }
   const Rotation& R_GP = parent.X_GB.R();
   if (body.X_PFIsIdentity)
-    placeBody(mob, body, R_GP, Vec3::Zero(), qb, parent, out);
+    placeBody(mob, body, R_GP, Vec3::Zero(), qb, sc, parent, out);
   else if (X_PFIsTranslation)
-    placeBody(mob, body, R_GP, mul(R_GP.matrix(), body.X_PF.p()), qb, parent, out);
+    placeBody(mob, body, R_GP, mul(R_GP.matrix(), body.X_PF.p()), qb, sc, parent, out);
   else
-    placeBody(mob, body, R_GP * body.X_PF.R(), mul(R_GP.matrix(), body.X_PF.p()), qb, parent,
-              out);
+    placeBody(mob, body, R_GP * body.X_PF.R(), mul(R_GP.matrix(), body.X_PF.p()), qb, sc,
+              parent, out);
 }
 
 // The gyroscopic force b_B = [w x I_Bo w; m w x (w x c)] of a body turning at w.

@@ -62,8 +62,9 @@ class Rotation {
   Rotation inverse() const { return transpose(); }
 
   /// R_AC = R_AB * R(Z, angle) in 12 multiplications (Pin and Screw mobilizers).
-  Rotation postRotateAboutZ(double angle) const {
-    const SinCos sc = sinCos(angle);
+  Rotation postRotateAboutZ(double angle) const { return postRotateAboutZ(sinCos(angle)); }
+  /// The same from the angle's sin and cos.
+  Rotation postRotateAboutZ(const SinCos& sc) const {
     const double c = sc.cos, s = sc.sin;
     Mat33 m;
     m.col(0) = c * m_.col(0) + s * m_.col(1);

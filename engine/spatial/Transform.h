@@ -15,6 +15,11 @@ class Transform {
   const Vec3& p() const { return p_; }
   void setR(const Rotation& R_AB) { R_ = R_AB; }
   void setP(const Vec3& p_AB) { p_ = p_AB; }
+  /// R's nine entries (column-major) and then p's three, for a kernel that
+  /// writes in place a pose it formed as a product of rotations (so R stays
+  /// orthonormal).
+  double* updStorage() { return R_.m_.data(); }
+  const double* storage() const { return R_.m_.data(); }
 
   /// X_BA.
   Transform inverse() const {
@@ -34,5 +39,6 @@ class Transform {
   Rotation R_;
   Vec3 p_;
 };
+static_assert(sizeof(Transform) == 12 * sizeof(double), "Transform::updStorage: R then p");
 
 }  // namespace sinew

@@ -122,6 +122,7 @@ void MultibodyTree::finalize(StateLayout& layout) {
   cache.scratchPaddedMotions.resize(n);
   cache.scratchInertias.resize(n);
   cache.epsilon = Vector::Zero(nu_);
+  cache.qSinCos.resize(nq_);
   placeFixedBodies(cache.position);  // every State starts from these poses
   findPinsOnFixedParents(cache.position);
   cacheIndex_ = layout.addCacheEntry("tree", Stage::Position, std::move(cache));
@@ -140,8 +141,11 @@ void MultibodyTree::finalize(StateLayout& layout) {
 void MultibodyTree::findPinsOnFixedParents(const std::vector<BodyPositionCache>& position) {
   pinOnFixedParentOf_.assign(bodies_.size(), -1);
   pinsOnFixedParent_.clear();
+  pinAngles_.clear();
   for (int b = 1; b < getNumBodies(); ++b) {
     const Body& body = bodies_[b];
+    if (!body.fixedToGround && std::holds_alternative<PinMobilizer>(body.mobilizer))
+      pinAngles_.push_back(body.qStart);
     if (!body.parentFixedToGround || !body.MoIsBo ||
         !std::holds_alternative<PinMobilizer>(body.mobilizer))
       continue;

@@ -180,6 +180,9 @@ class MultibodyTree {
   /// Set by finalize(): per body, its index in pinsOnFixedParent_, or -1.
   std::vector<int> pinOnFixedParentOf_;
   std::vector<PinOnFixedParent> pinsOnFixedParent_;
+  /// Set by finalize(): the q index of every Pin that moves, whose sin and cos
+  /// the position pass forms before its loop (four at a time in the AVX2 set).
+  std::vector<int> pinAngles_;
   /// For finalize(): the poses of the bodies welded to Ground, by the position
   /// pass's own kernels, into the cache every State starts from (the passes then
   /// visit only the moving bodies); then the Pins on such bodies.

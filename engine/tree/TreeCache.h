@@ -6,6 +6,7 @@
 
 #include "engine/spatial/Inertia.h"
 #include "engine/spatial/Lanes.h"
+#include "engine/spatial/SinCos.h"
 #include "engine/tree/JointMatrix.h"
 
 namespace sinew {
@@ -54,6 +55,8 @@ struct TreeCache {
   std::vector<SpatialLanes> scratchPaddedMotions;
   std::vector<ArticulatedInertia> scratchInertias;  ///< composite inertias for calcM
   Vector epsilon;                          ///< per-mobility workspace (size nu)
+  /// sin and cos of the Pins' q (indexed by q), formed before the position pass's loop
+  std::vector<SinCos> qSinCos;
 };
 
 /// Lazily evaluated, position-dependent entries (valid until q changes).

@@ -93,3 +93,35 @@ TEST_CASE("the kernel set is the widest available by default and fixed once the 
                          doctest::Contains("no AVX2 and FMA kernels"), std::invalid_argument);
   }
 }
+
+TEST_CASE("the Pins' sin and cos, formed before the position pass, four at a time in the AVX2 set") {
+  // Nine Pins: two groups of four and one of one (the AVX2 set repeats its angle),
+  // through every quadrant, the ends of the reduction's range and beyond it (2e5
+  // rad goes to std::sin and std::cos, and so does the rest of its group).
+  const std::vector<std::vector<double>> angleSets = {
+      {0.0, 0.7853981633974483, 1.5707963267948966, 2.356194490192345, 3.141592653589793,
+       -1.5707963267948966, -3.0, 7.5, 1e4},
+      {-0.3, 2e5, 0.1, -1e5, 4.0, -7.0, 1.0, 100.0, -2.5}};
+  for (const KernelSet set : {KernelSet::Baseline, KernelSet::Avx2Fma}) {
+    if (!isKernelSetAvailable(set)) continue;
+    CAPTURE(static_cast<int>(set));
+    const auto system = buildSystem(rodChain(9), set);
+    const MultibodyTree& tree = system->getTree();
+    for (const std::vector<double>& angles : angleSets) {
+      State s = system->makeState();
+      for (int i = 0; i < 9; ++i) s.updQ()[i] = angles[i];
+      system->realize(s, Stage::Position);
+      Mat33 R_GP = Mat33::Identity();
+      for (int b = 1; b <= 9; ++b) {
+        CAPTURE(b);
+        const double q = angles[b - 1];
+        Mat33 R_PB;  // R(Z, q) from the library's sin and cos
+        R_PB << std::cos(q), -std::sin(q), 0, std::sin(q), std::cos(q), 0, 0, 0, 1;
+        const Mat33 expected = R_GP * R_PB;
+        const Mat33& R_GB = tree.getBodyTransform(s, BodyIndex(b)).R().matrix();
+        CHECK((R_GB - expected).cwiseAbs().maxCoeff() < 1e-14);
+        R_GP = R_GB;
+      }
+    }
+  }
+}

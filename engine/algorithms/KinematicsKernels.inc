@@ -107,13 +107,14 @@ SINEW_ALWAYS_INLINE void placeBody(const Mob& mob, const Body& body, const Rotat
 }
 
 // sin and cos of four angles at once (AVX2 set): sinCos's reduction and
-// series, lane by lane, with the quadrant chosen by masks. Four angles of which
-// one is beyond sinCos's range go to sinCos one by one.
+// series (SinCos.h) lane by lane, with the quadrant chosen by masks. Four angles
+// of which one is beyond sinCos's range go to sinCos one by one.
 template <class V>
 SINEW_ALWAYS_INLINE void sinCosOfFour(const V& x, V& sine, V& cosine) {
+  using namespace sincos_detail;
   using Bits = long long __attribute__((vector_size(32)));
   const V absX = reinterpret_cast<V>(reinterpret_cast<Bits>(x) & 0x7fffffffffffffffLL);
-  const Bits inRange = absX <= 1e5;  // false for NaN
+  const Bits inRange = absX <= kLimit;  // false for NaN
   if (!(inRange[0] && inRange[1] && inRange[2] && inRange[3])) {
     for (int i = 0; i < 4; ++i) {
       const SinCos sc = sinCos(x[i]);
@@ -121,23 +122,11 @@ SINEW_ALWAYS_INLINE void sinCosOfFour(const V& x, V& sine, V& cosine) {
     }
     return;
   }
-  constexpr double kTwoOverPi = 0.63661977236758134308;
-  constexpr double kHalfPi1 = 1.5707963267341256, kHalfPi2 = 6.077100506303966e-11,
-                   kHalfPi3 = 2.0222662487959506e-21;  // as sinCos's
-  constexpr double kRound = 6755399441055744.0;        // 1.5 * 2^52: adding it rounds
+  constexpr double kRound = 6755399441055744.0;  // 1.5 * 2^52: adding it rounds
   const V shifted = x * kTwoOverPi + kRound;
-  const V k = shifted - kRound;
   const Bits kBits = reinterpret_cast<Bits>(shifted);  // k in the low bits
-  const V r = ((x - k * kHalfPi1) - k * kHalfPi2) - k * kHalfPi3;
-  const V r2 = r * r;
-  const V s =
-      r + r * r2 *
-              (-1.0 / 6 + r2 * (1.0 / 120 + r2 * (-1.0 / 5040 + r2 * (1.0 / 362880 +
-              r2 * (-1.0 / 39916800 + r2 * (1.0 / 6227020800 + r2 * (-1.0 / 1307674368000)))))));
-  const V c =
-      1.0 + r2 * (-0.5 + r2 * (1.0 / 24 + r2 * (-1.0 / 720 + r2 * (1.0 / 40320 +
-              r2 * (-1.0 / 3628800 + r2 * (1.0 / 479001600 + r2 * (-1.0 / 87178291200 +
-              r2 * (1.0 / 20922789888000))))))));
+  V s, c;
+  series(reduce(x, shifted - kRound), s, c);
   // angle = k pi/2 + r: odd k swaps sin r and cos r; k mod 4 of 2 or 3 negates
   // the sine, of 1 or 2 the cosine (the sign bit flipped).
   const Bits odd = -(kBits & 1);

@@ -61,9 +61,8 @@ class Rotation {
   Rotation transpose() const { return Rotation(m_.transpose(), Trusted{}); }
   Rotation inverse() const { return transpose(); }
 
-  /// R_AC = R_AB * R(Z, angle) in 12 multiplications (Pin and Screw mobilizers).
-  Rotation postRotateAboutZ(double angle) const { return postRotateAboutZ(sinCos(angle)); }
-  /// The same from the angle's sin and cos.
+  /// R_AC = R_AB * R(Z, angle) in 12 multiplications, from the angle's sin and cos
+  /// (the position pass's Pins).
   Rotation postRotateAboutZ(const SinCos& sc) const {
     const double c = sc.cos, s = sc.sin;
     Mat33 m;

@@ -21,10 +21,8 @@ struct PinMobilizer : QDotEqualsU<1> {
   }
   SpatialVec calcHDotU_FM(const double*, const double*) const { return SpatialVec::Zero(); }
 
-  // Fast paths used by the position pass (same results as the general ones).
-  Transform calcX_GM(const Rotation& R_GF, const Vec3& p_GF, const double* q) const {
-    return Transform(R_GF.postRotateAboutZ(q[0]), p_GF);
-  }
+  // Fast path used by the position pass (same result as the general one). Its
+  // X_GM is the pass's own: R_GF R(Z, q) from the sin and cos it formed first.
   void calcH_FM_InG(const Mat33& R_GF, Matrix6x6& H_G) const {
     H_G.col(0).head<3>() = R_GF.col(2);
     H_G.col(0).tail<3>().setZero();

@@ -62,8 +62,8 @@ const ArticulatedInertiaCache& MultibodyTree::getArticulatedInertias(const State
   if (s.isCacheEntryValid(articulatedIndex_)) return cache;
   const TreeCache& c = getCache(s);
   Kernels::run(kernelSet_, [&](auto isa) {
-    forEachMovingBodyTipToBase([&](const auto& mob, int b) {
-      inertiaStep(isa, mob, bodies_[b], b, c.position, cache.bodies);
+    forEachMovingRunTipToBase([&](auto kind, int first, int end) {
+      inertiaRun(isa, kind, bodies_, first, end, c.position, cache.bodies);
     });
   });
   ++cache.evaluations;  // Ground's entry is not used and is not computed.
@@ -88,8 +88,12 @@ void MultibodyTree::realizeAcceleration(const State& s, const Vector& mobilityFo
                                  ac,               c.acceleration, mobilityForces.data(),
                                  bodyForces_G,     udot.data(),  computeInertias};
   Kernels::run(kernelSet_, [&](auto isa) {
-    forEachMovingBodyTipToBase([&](const auto& mob, int b) { inwardStep(isa, mob, b, pass); });
-    forEachMovingBodyBaseToTip([&](const auto& mob, int b) { outwardStep(isa, mob, b, pass); });
+    forEachMovingRunTipToBase([&](auto kind, int first, int end) {
+      inwardRun(isa, kind, first, end, pass);
+    });
+    forEachMovingRunBaseToTip([&](auto kind, int first, int end) {
+      outwardRun(isa, kind, first, end, pass);
+    });
   });
   if (computeInertias) {
     ++cache.evaluations;

@@ -231,7 +231,7 @@ SINEW_ALWAYS_INLINE void accelerationKernel(int nu, const BodyPositionCache& pc,
 // The inward step of forward dynamics for body b: its articulated inertia when
 // the pass computes them (else the cache's), then w, nu' and z+ (see the top).
 template <class Mob>
-void inwardStep(Isa, const Mob& mob, int b, const ForwardDynamicsPass& pass) {
+SINEW_ALWAYS_INLINE void inwardStep(const Mob& mob, int b, const ForwardDynamicsPass& pass) {
   constexpr int N = Mob::kNu;
   const Body& body = pass.bodies[b];
   const bool axisAtBo = hasAxisAtBo(mob, body);
@@ -245,16 +245,22 @@ void inwardStep(Isa, const Mob& mob, int b, const ForwardDynamicsPass& pass) {
                      pass.acceleration[b].zPlusAtParent, pass.udot + body.uStart);
 }
 
-// The articulated-inertia step alone (M^-1 v and the lazy cache entry).
+// The articulated-inertia steps alone (M^-1 v and the lazy cache entry) of a
+// run [first, end) of bodies of one mobilizer kind, tip to base.
 template <class Mob>
-void inertiaStep(Isa, const Mob& mob, const Body& body, int b,
-                 const std::vector<BodyPositionCache>& pc, std::vector<BodyArticulatedCache>& ac) {
-  articulatedStep<Mob::kNu>(body, pc, ac, b, hasAxisAtBo(mob, body));
+[[gnu::noinline]] void inertiaRun(Isa, std::type_identity<Mob>, const std::vector<Body>& bodies,
+                                  int first, int end, const std::vector<BodyPositionCache>& pc,
+                                  std::vector<BodyArticulatedCache>& ac) {
+  for (int b = end - 1; b >= first; --b) {
+    const Body& body = bodies[b];
+    articulatedStep<Mob::kNu>(body, pc, ac, b,
+                              hasAxisAtBo(*std::get_if<Mob>(&body.mobilizer), body));
+  }
 }
 
 // The outward step for body b: udot and A_GB from the parent's A_GB.
 template <class Mob>
-void outwardStep(Isa, const Mob& mob, int b, const ForwardDynamicsPass& pass) {
+SINEW_ALWAYS_INLINE void outwardStep(const Mob& mob, int b, const ForwardDynamicsPass& pass) {
   const Body& body = pass.bodies[b];
   SpatialOf<L> A;
   accelerationKernel<Mob::kNu>(body.nu, pass.position[b], pass.articulated[b],
@@ -264,4 +270,20 @@ void outwardStep(Isa, const Mob& mob, int b, const ForwardDynamicsPass& pass) {
   BodyAccelerationCache& out = pass.acceleration[b];
   store6(A, out.A_GB.data());
   toStorage(A, out.A_GB_padded);
+}
+
+// The inward steps of a run [first, end) of bodies of one mobilizer kind, tip to
+// base, and the outward steps, base to tip: one call per run, not per body.
+template <class Mob>
+[[gnu::noinline]] void inwardRun(Isa, std::type_identity<Mob>, int first, int end,
+                                 const ForwardDynamicsPass& pass) {
+  for (int b = end - 1; b >= first; --b)
+    inwardStep(*std::get_if<Mob>(&pass.bodies[b].mobilizer), b, pass);
+}
+
+template <class Mob>
+[[gnu::noinline]] void outwardRun(Isa, std::type_identity<Mob>, int first, int end,
+                                  const ForwardDynamicsPass& pass) {
+  for (int b = first; b < end; ++b)
+    outwardStep(*std::get_if<Mob>(&pass.bodies[b].mobilizer), b, pass);
 }

@@ -44,14 +44,10 @@ void MultibodyTree::realizePosition(const State& s) const {
   SinCos* qSinCos = c.qSinCos.data();
   Kernels::run(kernelSet_, [&](auto isa) {
     sinCosOfPins(isa, q, pinAngles_.data(), static_cast<int>(pinAngles_.size()), qSinCos);
-    forEachMovingBodyBaseToTip([&](const auto& mob, int b) {
-      const Body& body = bodies_[b];
-      const int pin = std::is_same_v<std::decay_t<decltype(mob)>, PinMobilizer>
-                          ? pinOnFixedParentOf_[b]
-                          : -1;
-      positionKernel(isa, mob, body, X_PFIsTranslation_[b],
-                     pin >= 0 ? &pinsOnFixedParent_[pin] : nullptr, q, qSinCos,
-                     c.position[body.parent], c.position[b]);
+    forEachMovingRunBaseToTip([&](auto kind, int first, int end) {
+      positionRun(isa, kind, bodies_.data(), first, end, X_PFIsTranslation_.data(),
+                  pinOnFixedParentOf_.data(), pinsOnFixedParent_.data(), q, qSinCos,
+                  c.position.data());
     });
   });
 }
@@ -75,10 +71,9 @@ void MultibodyTree::realizeVelocity(const State& s) const {
   const double* q = s.getQ().data();
   const double* u = s.getU().data();
   Kernels::run(kernelSet_, [&](auto isa) {
-    forEachMovingBodyBaseToTip([&](const auto& mob, int b) {  // welded bodies stay at rest
-      const Body& body = bodies_[b];
-      velocityKernel(isa, mob, body, q, u, c.position[b], c.velocity[body.parent],
-                     c.velocity[b]);
+    forEachMovingRunBaseToTip([&](auto kind, int first, int end) {  // welded bodies stay at rest
+      velocityRun(isa, kind, bodies_.data(), first, end, q, u, c.position.data(),
+                  c.velocity.data());
     });
   });
 }

@@ -164,11 +164,9 @@ SINEW_ALWAYS_INLINE PaddedPose loadPose(const Transform& X) {
   std::memcpy(&w0, X.storage(), sizeof w0);
   std::memcpy(&w1, X.storage() + 4, sizeof w1);
   std::memcpy(&w2, X.storage() + 8, sizeof w2);
-  const Lanes4 zero{};
-  return {__builtin_shufflevector(w0, zero, 0, 1, 2, 4),
-          __builtin_shufflevector(__builtin_shufflevector(w0, w1, 3, 4, 5, 5), zero, 0, 1, 2, 4),
-          __builtin_shufflevector(__builtin_shufflevector(w1, w2, 2, 3, 4, 4), zero, 0, 1, 2, 4),
-          __builtin_shufflevector(w2, zero, 1, 2, 3, 4)};
+  return {zeroPad(w0), zeroPad(__builtin_shufflevector(w0, w1, 3, 4, 5, 5)),
+          zeroPad(__builtin_shufflevector(w1, w2, 2, 3, 4, 4)),
+          zeroPad(__builtin_shufflevector(w2, w2, 1, 2, 3, 3))};
 }
 SINEW_ALWAYS_INLINE void storePose(const PaddedPose& X, Transform& out) {
   const Lanes4 w0 = __builtin_shufflevector(X.r0, X.r1, 0, 1, 2, 4);
@@ -270,7 +268,7 @@ SINEW_ALWAYS_INLINE void setGyroscopicForce(const SpatialInertia& M, const Vec3&
 // A Pin turning about Bo (M's origin at Bo): H = [h; 0], so V_GB = [w_P + h u;
 // v_P + w_P x p_PoBo] and a_B = [w_P x h u; w_P x (w_P x p_PoBo)].
 // On a parent welded to Ground (w_P = v_P = 0): V_GB = [h u; 0] and a_B = 0.
-void pinVelocityKernel(const Body& body, const double* u, const BodyPositionCache& pc,
+SINEW_ALWAYS_INLINE void pinVelocityKernel(const Body& body, const double* u, const BodyPositionCache& pc,
                        const BodyVelocityCache& parent, BodyVelocityCache& out) {
   const Vec3 w_FM = u[body.uStart] * pc.H_GB.col(0).head<3>();
   if (body.parentFixedToGround) {
@@ -294,7 +292,7 @@ void pinVelocityKernel(const Body& body, const double* u, const BodyPositionCach
 // parent acceleration nor H udot) and the gyroscopic force b_B (Jain 2011,
 // sec. 5.1; derivation in docs/ARCHITECTURE.md).
 template <class Mob>
-void velocityKernel(Isa, const Mob& mob, const Body& body, const double* q, const double* u,
+SINEW_ALWAYS_INLINE void velocityKernel(const Mob& mob, const Body& body, const double* q, const double* u,
                     const BodyPositionCache& pc, const BodyVelocityCache& parent,
                     BodyVelocityCache& out) {
   if constexpr (std::is_same_v<Mob, PinMobilizer>) {
@@ -340,3 +338,50 @@ void velocityKernel(Isa, const Mob& mob, const Body& body, const double* q, cons
   setGyroscopicForce(pc.M_Bo_G, w_B, out);
 }
 
+
+// The velocity kernels of a run [first, end) of bodies of one mobilizer kind,
+// base to tip: one call per run, not per body.
+template <class Mob>
+[[gnu::noinline]] void velocityRun(Isa, std::type_identity<Mob>, const Body* bodies, int first,
+                                   int end, const double* q, const double* u,
+                                   const BodyPositionCache* position,
+                                   BodyVelocityCache* velocity) {
+  for (int b = first; b < end; ++b) {
+    const Body& body = bodies[b];
+    velocityKernel(*std::get_if<Mob>(&body.mobilizer), body, q, u, position[b],
+                   velocity[body.parent], velocity[b]);
+  }
+}
+
+// The position steps of a run [first, end) of bodies of one mobilizer kind,
+// base to tip, in one call: the Pins' two lane-wise placements inline (what a
+// chain of Pins takes), every other body through a call of positionKernel
+// (inlined here, the general placement measured 25% slower on the humanoid).
+template <class Mob, class FixedPin>
+[[gnu::noinline]] void positionRun(Isa, std::type_identity<Mob>, const Body* bodies, int first,
+                                   int end, const char* X_PFIsTranslation,
+                                   const int* pinOnFixedParentOf,
+                                   const FixedPin* pinsOnFixedParent, const double* q,
+                                   const SinCos* qSinCos, BodyPositionCache* position) {
+  for (int b = first; b < end; ++b) {
+    const Body& body = bodies[b];
+    const BodyPositionCache& parent = position[body.parent];
+    if constexpr (std::is_same_v<Mob, PinMobilizer>) {
+      const SinCos& sc = qSinCos[body.qStart];
+      const int pin = pinOnFixedParentOf[b];
+      if (pin >= 0) {
+        placePinOnFixedParent(pinsOnFixedParent[pin], body, sc, parent, position[b]);
+        continue;
+      }
+      if constexpr (std::is_same_v<L, Lanes4>) {
+        if (body.MoIsBo && body.X_BMIsIdentity && body.I_Bo_BIsDiagonal &&
+            (body.X_PFIsIdentity || X_PFIsTranslation[b])) {
+          placePinAboutBo(body, sc, parent, position[b]);
+          continue;
+        }
+      }
+    }
+    positionKernel(Isa{}, *std::get_if<Mob>(&body.mobilizer), body, X_PFIsTranslation[b],
+                   static_cast<const FixedPin*>(nullptr), q, qSinCos, parent, position[b]);
+  }
+}

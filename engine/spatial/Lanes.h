@@ -63,6 +63,12 @@ SINEW_ALWAYS_INLINE L lanes(double x, double y, double z) {
     return Triple{x, y, z};
   }
 }
+/// v with its pad (lane 3) zero. Masked (one vandpd), not shuffled with a zero:
+/// GCC makes that shuffle an extract, a vmovq and an insert.
+SINEW_ALWAYS_INLINE Lanes4 zeroPad(const Lanes4& v) {
+  using Bits4 = long long __attribute__((vector_size(32)));
+  return reinterpret_cast<Lanes4>(reinterpret_cast<Bits4>(v) & Bits4{-1, -1, -1, 0});
+}
 template <class L>
 SINEW_ALWAYS_INLINE L load3(const double* p) {
   return lanes<L>(p[0], p[1], p[2]);
@@ -74,7 +80,7 @@ SINEW_ALWAYS_INLINE L load3Ahead(const double* p) {
   if constexpr (std::is_same_v<L, Lanes4>) {
     Lanes4 v;
     std::memcpy(&v, p, sizeof v);
-    return __builtin_shufflevector(v, Lanes4{}, 0, 1, 2, 4);
+    return zeroPad(v);
   } else {
     return load3<L>(p);
   }

@@ -98,12 +98,9 @@ void MultibodyTree::finalize(StateLayout& layout) {
     body.parentFixedToGround = bodies_[body.parent].fixedToGround;
     body.fixedToGround = body.parentFixedToGround && body.nu == 0;
   }
-  kindRuns_.clear();
   movingKindRuns_.clear();
   for (int b = 1; b < getNumBodies(); ++b) {
     const bool sameKind = bodies_[b].mobilizer.index() == bodies_[b - 1].mobilizer.index();
-    if (kindRuns_.empty() || !sameKind) kindRuns_.push_back({b, b});
-    kindRuns_.back().end = b + 1;
     if (bodies_[b].fixedToGround) continue;
     if (movingKindRuns_.empty() || movingKindRuns_.back().end != b || !sameKind)
       movingKindRuns_.push_back({b, b});

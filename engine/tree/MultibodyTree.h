@@ -5,6 +5,7 @@
 // frozen by finalize(); every algorithm takes the tree by const reference and
 // keeps its per-evaluation data in the State's TreeCache.
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "engine/spatial/Inertia.h"
@@ -144,29 +145,22 @@ class MultibodyTree {
 
  private:
   void requireFinalized(const char* caller) const;
-  /// Calls f(mob, b) for every body b but Ground, base to tip (or tip to base),
-  /// with `mob` its mobilizer as its own kind: the kind is dispatched once per
-  /// run of consecutive bodies of one kind, not once per body.
-  /// The same over the bodies that move (not welded to Ground) only.
+  /// Calls f(kind, first, end) once per run [first, end) of consecutive moving
+  /// bodies of one mobilizer kind, kind being std::type_identity<that kind>: a
+  /// pass whose loop over a run is one function (no call per body). In base-to-tip
+  /// order of the runs (or the reverse); the pass orders the bodies within a run.
   template <class F>
-  void forEachBodyBaseToTip(F&& f) const { forEachInRuns(kindRuns_, f); }
+  void forEachMovingRunBaseToTip(F&& f) const { forEachRun(movingKindRuns_, false, f); }
   template <class F>
-  void forEachBodyTipToBase(F&& f) const { forEachInRunsReversed(kindRuns_, f); }
-  template <class F>
-  void forEachMovingBodyBaseToTip(F&& f) const { forEachInRuns(movingKindRuns_, f); }
-  template <class F>
-  void forEachMovingBodyTipToBase(F&& f) const { forEachInRunsReversed(movingKindRuns_, f); }
+  void forEachMovingRunTipToBase(F&& f) const { forEachRun(movingKindRuns_, true, f); }
 
   /// Set by finalize(): bodies [first, end) share one mobilizer kind.
   struct KindRun {
     int first = 0, end = 0;
   };
-  std::vector<KindRun> kindRuns_;
   std::vector<KindRun> movingKindRuns_;  ///< the runs of bodies not welded to Ground
   template <class F>
-  void forEachInRuns(const std::vector<KindRun>& runs, F& f) const;
-  template <class F>
-  void forEachInRunsReversed(const std::vector<KindRun>& runs, F& f) const;
+  void forEachRun(const std::vector<KindRun>& runs, bool reversed, F& f) const;
 
   std::vector<Body> bodies_;
   /// Per body, set by finalize(): X_PF is a pure translation, so R_GF = R_GP.
@@ -199,22 +193,14 @@ class MultibodyTree {
 };
 
 template <class F>
-void MultibodyTree::forEachInRuns(const std::vector<KindRun>& runs, F& f) const {
-  for (const KindRun& run : runs)
+void MultibodyTree::forEachRun(const std::vector<KindRun>& runs, bool reversed, F& f) const {
+  const int n = static_cast<int>(runs.size());
+  for (int k = 0; k < n; ++k) {
+    const KindRun& run = runs[reversed ? n - 1 - k : k];
     std::visit([&](const auto& firstOfRun) {
-      using Mob = std::decay_t<decltype(firstOfRun)>;
-      for (int b = run.first; b < run.end; ++b) f(*std::get_if<Mob>(&bodies_[b].mobilizer), b);
+      f(std::type_identity<std::decay_t<decltype(firstOfRun)>>{}, run.first, run.end);
     }, bodies_[run.first].mobilizer);
-}
-
-template <class F>
-void MultibodyTree::forEachInRunsReversed(const std::vector<KindRun>& runs, F& f) const {
-  for (auto run = runs.rbegin(); run != runs.rend(); ++run)
-    std::visit([&](const auto& firstOfRun) {
-      using Mob = std::decay_t<decltype(firstOfRun)>;
-      for (int b = run->end - 1; b >= run->first; --b)
-        f(*std::get_if<Mob>(&bodies_[b].mobilizer), b);
-    }, bodies_[run->first].mobilizer);
+  }
 }
 
 }  // namespace sinew

@@ -22,13 +22,13 @@ namespace {
 
 // What the per-body steps of forward dynamics read and write.
 struct ForwardDynamicsPass {
-  const std::vector<Body>& bodies;
-  const std::vector<BodyPositionCache>& position;
-  const std::vector<BodyVelocityCache>& velocity;
-  std::vector<BodyArticulatedCache>& articulated;
-  std::vector<BodyAccelerationCache>& acceleration;
+  const Body* bodies;
+  const BodyPositionCache* position;
+  const BodyVelocityCache* velocity;
+  BodyArticulatedCache* articulated;
+  BodyAccelerationCache* acceleration;
   const double* tau;  ///< applied mobility forces
-  const std::vector<SpatialVec>& bodyForces_G;
+  const SpatialVec* bodyForces_G;
   double* udot;
   bool computeInertias;
 };
@@ -63,7 +63,7 @@ const ArticulatedInertiaCache& MultibodyTree::getArticulatedInertias(const State
   const TreeCache& c = getCache(s);
   Kernels::run(kernelSet_, [&](auto isa) {
     forEachMovingRunTipToBase([&](auto kind, int first, int end) {
-      inertiaRun(isa, kind, bodies_, first, end, c.position, cache.bodies);
+      inertiaRun(isa, kind, bodies_.data(), first, end, c.position.data(), cache.bodies.data());
     });
   });
   ++cache.evaluations;  // Ground's entry is not used and is not computed.
@@ -84,9 +84,11 @@ void MultibodyTree::realizeAcceleration(const State& s, const Vector& mobilityFo
   const bool computeInertias = !s.isCacheEntryValid(articulatedIndex_);
   auto& ac = cache.bodies;
   TreeCache& c = updCache(s);
-  const ForwardDynamicsPass pass{bodies_,          c.position,   c.velocity,
-                                 ac,               c.acceleration, mobilityForces.data(),
-                                 bodyForces_G,     udot.data(),  computeInertias};
+  const ForwardDynamicsPass pass{bodies_.data(),      c.position.data(),
+                                 c.velocity.data(),   ac.data(),
+                                 c.acceleration.data(), mobilityForces.data(),
+                                 bodyForces_G.data(), udot.data(),
+                                 computeInertias};
   Kernels::run(kernelSet_, [&](auto isa) {
     forEachMovingRunTipToBase([&](auto kind, int first, int end) {
       inwardRun(isa, kind, first, end, pass);

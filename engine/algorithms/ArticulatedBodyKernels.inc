@@ -17,8 +17,8 @@ bool hasAxisAtBo(const Mob&, const Body& body) {
 // Output: P = M_Bo + sum over children of phi P+ phi^T (Featherstone 2008, Table 7.1),
 // in the padded layout (engine/spatial/Lanes.h).
 SINEW_ALWAYS_INLINE void gatherArticulatedInertia(const Body& body,
-                                                  const std::vector<BodyPositionCache>& pc,
-                                                  const std::vector<BodyArticulatedCache>& ac,
+                                                  const BodyPositionCache* pc,
+                                                  const BodyArticulatedCache* ac,
                                                   int b, PaddedArticulatedInertia& P) {
   const std::vector<BodyIndex>& children = body.children;
   if (children.empty()) return setSpatialInertia<L>(pc[b].M_Bo_G, P);
@@ -132,8 +132,8 @@ SINEW_ALWAYS_INLINE void articulatedKernelOne(const BodyPositionCache& pc,
 // P from the children, then forms D^-1, G and P+.
 template <int N>
 SINEW_ALWAYS_INLINE void articulatedStep(const Body& body,
-                                         const std::vector<BodyPositionCache>& pc,
-                                         std::vector<BodyArticulatedCache>& ac, int b,
+                                         const BodyPositionCache* pc,
+                                         BodyArticulatedCache* ac, int b,
                                          bool axisAtBo) {
   if constexpr (N == Eigen::Dynamic) {  // a function-based mobilizer: often one mobility
     if (body.nu == 1) return articulatedStep<1>(body, pc, ac, b, false);
@@ -154,7 +154,7 @@ SINEW_ALWAYS_INLINE void articulatedStep(const Body& body,
 // Output: w = b - F + sum over children of phi z+ (z without its P a term).
 SINEW_ALWAYS_INLINE SpatialOf<L> gatherBiasForce(const Body& body, const SpatialVec& gyroscopic,
                                                  const SpatialVec& F,
-                                                 const std::vector<BodyAccelerationCache>& acc) {
+                                                 const BodyAccelerationCache* acc) {
   SpatialOf<L> w = load6<L>(gyroscopic.data()) - load6<L>(F.data());
   for (BodyIndex child : body.children) w = w + fromStorage<L>(acc[child].zPlusAtParent);
   return w;
@@ -248,9 +248,9 @@ SINEW_ALWAYS_INLINE void inwardStep(const Mob& mob, int b, const ForwardDynamics
 // The articulated-inertia steps alone (M^-1 v and the lazy cache entry) of a
 // run [first, end) of bodies of one mobilizer kind, tip to base.
 template <class Mob>
-[[gnu::noinline]] void inertiaRun(Isa, std::type_identity<Mob>, const std::vector<Body>& bodies,
-                                  int first, int end, const std::vector<BodyPositionCache>& pc,
-                                  std::vector<BodyArticulatedCache>& ac) {
+[[gnu::noinline]] void inertiaRun(Isa, std::type_identity<Mob>, const Body* bodies,
+                                  int first, int end, const BodyPositionCache* pc,
+                                  BodyArticulatedCache* ac) {
   for (int b = end - 1; b >= first; --b) {
     const Body& body = bodies[b];
     articulatedStep<Mob::kNu>(body, pc, ac, b,
@@ -276,14 +276,16 @@ SINEW_ALWAYS_INLINE void outwardStep(const Mob& mob, int b, const ForwardDynamic
 // base, and the outward steps, base to tip: one call per run, not per body.
 template <class Mob>
 [[gnu::noinline]] void inwardRun(Isa, std::type_identity<Mob>, int first, int end,
-                                 const ForwardDynamicsPass& pass) {
+                                 const ForwardDynamicsPass& passIn) {
+  const ForwardDynamicsPass pass = passIn;  // a local: no store in the loop can change it
   for (int b = end - 1; b >= first; --b)
     inwardStep(*std::get_if<Mob>(&pass.bodies[b].mobilizer), b, pass);
 }
 
 template <class Mob>
 [[gnu::noinline]] void outwardRun(Isa, std::type_identity<Mob>, int first, int end,
-                                  const ForwardDynamicsPass& pass) {
+                                  const ForwardDynamicsPass& passIn) {
+  const ForwardDynamicsPass pass = passIn;  // a local: no store in the loop can change it
   for (int b = first; b < end; ++b)
     outwardStep(*std::get_if<Mob>(&pass.bodies[b].mobilizer), b, pass);
 }

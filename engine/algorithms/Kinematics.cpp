@@ -43,7 +43,7 @@ void MultibodyTree::realizePosition(const State& s) const {
   // to Ground, which finalize() placed (placeFixedBodies).
   SinCos* qSinCos = c.qSinCos.data();
   Kernels::run(kernelSet_, [&](auto isa) {
-    sinCosOfPins(isa, q, pinAngles_.data(), static_cast<int>(pinAngles_.size()), qSinCos);
+    sinCosOfPins(isa, q, pinAngles_.data(), numPinAngles_, qSinCos);
     forEachMovingRunBaseToTip([&](auto kind, int first, int end) {
       positionRun(isa, kind, bodies_.data(), first, end, X_PFIsTranslation_.data(),
                   pinOnFixedParentOf_.data(), pinsOnFixedParent_.data(), q, qSinCos,

@@ -138,18 +138,28 @@ SINEW_ALWAYS_INLINE void sinCosOfFour(const V& x, V& sine, V& cosine) {
 // sin and cos of q[angles[i]] into out[angles[i]], i < n. Each sinCos is a long
 // chain of dependent operations; formed here, apart from the pass's chain from
 // parent to child, they overlap (and the AVX2 set forms four in one chain).
+// `angles` is padded to a multiple of four (the last repeated) for the AVX2 set.
 inline void sinCosOfPins(Isa, const double* q, const int* angles, int n, SinCos* out) {
-  int i = 0;
+  static_assert(sizeof(SinCos) == 2 * sizeof(double) && std::is_standard_layout_v<SinCos>);
   if constexpr (std::is_same_v<L, Lanes4>) {
-    for (; i < n; i += 4) {  // the last four repeat the last angle as needed
-      const int a[4] = {angles[i], angles[std::min(i + 1, n - 1)],
-                        angles[std::min(i + 2, n - 1)], angles[std::min(i + 3, n - 1)]};
+    for (int i = 0; i < n; i += 4) {
+      const int* a = angles + i;
       Lanes4 sine, cosine;
       sinCosOfFour<Lanes4>(Lanes4{q[a[0]], q[a[1]], q[a[2]], q[a[3]]}, sine, cosine);
-      for (int k = 0; k < 4; ++k) out[a[k]] = SinCos{sine[k], cosine[k]};
+      const Lanes4 pairs02 = __builtin_shufflevector(sine, cosine, 0, 4, 2, 6);  // s0 c0 s2 c2
+      const Lanes4 pairs13 = __builtin_shufflevector(sine, cosine, 1, 5, 3, 7);  // s1 c1 s3 c3
+      using Pair = double __attribute__((vector_size(16)));
+      const Pair p0 = {pairs02[0], pairs02[1]}, p2 = {pairs02[2], pairs02[3]};
+      const Pair p1 = {pairs13[0], pairs13[1]}, p3 = {pairs13[2], pairs13[3]};
+      double* pairs = &out[0].sin;  // {sin, cos} by angle
+      std::memcpy(pairs + 2 * a[0], &p0, sizeof p0);
+      std::memcpy(pairs + 2 * a[1], &p1, sizeof p1);
+      std::memcpy(pairs + 2 * a[2], &p2, sizeof p2);
+      std::memcpy(pairs + 2 * a[3], &p3, sizeof p3);
     }
+  } else {
+    for (int i = 0; i < n; ++i) out[angles[i]] = sinCos(q[angles[i]]);
   }
-  for (; i < n; ++i) out[angles[i]] = sinCos(q[angles[i]]);
 }
 
 // A pose X = (R, p) as the AVX2 set loads and stores it: its 12 doubles (R by

@@ -139,10 +139,13 @@ void MultibodyTree::findPinsOnFixedParents(const std::vector<BodyPositionCache>&
   pinOnFixedParentOf_.assign(bodies_.size(), -1);
   pinsOnFixedParent_.clear();
   pinAngles_.clear();
+  numPinAngles_ = 0;
   for (int b = 1; b < getNumBodies(); ++b) {
     const Body& body = bodies_[b];
-    if (!body.fixedToGround && std::holds_alternative<PinMobilizer>(body.mobilizer))
+    if (!body.fixedToGround && std::holds_alternative<PinMobilizer>(body.mobilizer)) {
       pinAngles_.push_back(body.qStart);
+      ++numPinAngles_;
+    }
     if (!body.parentFixedToGround || !body.MoIsBo ||
         !std::holds_alternative<PinMobilizer>(body.mobilizer))
       continue;
@@ -151,6 +154,7 @@ void MultibodyTree::findPinsOnFixedParents(const std::vector<BodyPositionCache>&
     pinsOnFixedParent_.push_back(
         {RotationAboutZTerms(X_GF.R(), body.X_MB.R()), X_GF.p(), X_GF.R().z()});
   }
+  while (pinAngles_.size() % 4 != 0) pinAngles_.push_back(pinAngles_.back());  // sets of four
 }
 
 void MultibodyTree::requireFinalized(const char* caller) const {

@@ -176,7 +176,9 @@ class MultibodyTree {
   std::vector<PinOnFixedParent> pinsOnFixedParent_;
   /// Set by finalize(): the q index of every Pin that moves, whose sin and cos
   /// the position pass forms before its loop (four at a time in the AVX2 set).
+  /// Padded to a multiple of four by repeating the last (the AVX2 set reads fours).
   std::vector<int> pinAngles_;
+  int numPinAngles_ = 0;
   /// For finalize(): the poses of the bodies welded to Ground, by the position
   /// pass's own kernels, into the cache every State starts from (the passes then
   /// visit only the moving bodies); then the Pins on such bodies.

@@ -197,6 +197,13 @@ SINEW_ALWAYS_INLINE Lanes4 rotatedDiagonalColumn(const PaddedPose& X, const Vec3
          (X.r2 * broadcast<j>(X.r2)) * d.z();
 }
 
+// What placePinAboutBo places: a Pin's body whose origin is on the axis, with M
+// = B and a diagonal inertia, on an F that is its parent's frame or a translation of it.
+SINEW_ALWAYS_INLINE bool isPinAboutBo(const Body& body, bool X_PFIsTranslation) {
+  return body.MoIsBo && body.X_BMIsIdentity && body.I_Bo_BIsDiagonal &&
+         (body.X_PFIsIdentity || X_PFIsTranslation);
+}
+
 // A Pin turning about Bo (MoIsBo, X_MB the identity, I_Bo_B diagonal) whose F
 // is the parent's frame translated by p_PF, in the AVX2 set's lanes:
 // R_GB = R_GP R(Z, q), p_GB = p_GP + R_GP p_PF, H = [R_GP z; 0], and the
@@ -253,9 +260,7 @@ template <class Mob, class FixedPin>
   if constexpr (std::is_same_v<Mob, PinMobilizer>) {
     if (pinOnFixedParent) return placePinOnFixedParent(*pinOnFixedParent, body, sc, parent, out);
     if constexpr (std::is_same_v<L, Lanes4>) {
-      if (body.MoIsBo && body.X_BMIsIdentity && body.I_Bo_BIsDiagonal &&
-          (body.X_PFIsIdentity || X_PFIsTranslation))
-        return placePinAboutBo(body, sc, parent, out);
+      if (isPinAboutBo(body, X_PFIsTranslation)) return placePinAboutBo(body, sc, parent, out);
     }
   }
   const Rotation& R_GP = parent.X_GB.R();
@@ -278,8 +283,10 @@ SINEW_ALWAYS_INLINE void setGyroscopicForce(const SpatialInertia& M, const Vec3&
 // A Pin turning about Bo (M's origin at Bo): H = [h; 0], so V_GB = [w_P + h u;
 // v_P + w_P x p_PoBo] and a_B = [w_P x h u; w_P x (w_P x p_PoBo)].
 // On a parent welded to Ground (w_P = v_P = 0): V_GB = [h u; 0] and a_B = 0.
-SINEW_ALWAYS_INLINE void pinVelocityKernel(const Body& body, const double* u, const BodyPositionCache& pc,
-                       const BodyVelocityCache& parent, BodyVelocityCache& out) {
+SINEW_ALWAYS_INLINE void pinVelocityKernel(const Body& body, const double* u,
+                                           const BodyPositionCache& pc,
+                                           const BodyVelocityCache& parent,
+                                           BodyVelocityCache& out) {
   const Vec3 w_FM = u[body.uStart] * pc.H_GB.col(0).head<3>();
   if (body.parentFixedToGround) {
     out.V_GB.head<3>() = w_FM;
@@ -302,9 +309,10 @@ SINEW_ALWAYS_INLINE void pinVelocityKernel(const Body& body, const double* u, co
 // parent acceleration nor H udot) and the gyroscopic force b_B (Jain 2011,
 // sec. 5.1; derivation in docs/ARCHITECTURE.md).
 template <class Mob>
-SINEW_ALWAYS_INLINE void velocityKernel(const Mob& mob, const Body& body, const double* q, const double* u,
-                    const BodyPositionCache& pc, const BodyVelocityCache& parent,
-                    BodyVelocityCache& out) {
+SINEW_ALWAYS_INLINE void velocityKernel(const Mob& mob, const Body& body, const double* q,
+                                        const double* u, const BodyPositionCache& pc,
+                                        const BodyVelocityCache& parent,
+                                        BodyVelocityCache& out) {
   if constexpr (std::is_same_v<Mob, PinMobilizer>) {
     if (body.MoIsBo) return pinVelocityKernel(body, u, pc, parent, out);
   }
@@ -348,7 +356,6 @@ SINEW_ALWAYS_INLINE void velocityKernel(const Mob& mob, const Body& body, const 
   setGyroscopicForce(pc.M_Bo_G, w_B, out);
 }
 
-
 // The velocity kernels of a run [first, end) of bodies of one mobilizer kind,
 // base to tip: one call per run, not per body.
 template <class Mob>
@@ -384,8 +391,7 @@ template <class Mob, class FixedPin>
         continue;
       }
       if constexpr (std::is_same_v<L, Lanes4>) {
-        if (body.MoIsBo && body.X_BMIsIdentity && body.I_Bo_BIsDiagonal &&
-            (body.X_PFIsIdentity || X_PFIsTranslation[b])) {
+        if (isPinAboutBo(body, X_PFIsTranslation[b])) {
           placePinAboutBo(body, sc, parent, position[b]);
           continue;
         }

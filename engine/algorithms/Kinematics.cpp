@@ -59,9 +59,8 @@ void MultibodyTree::placeFixedBodies(std::vector<BodyPositionCache>& position) c
     const Body& body = bodies_[b];
     if (!body.fixedToGround) continue;
     std::visit([&](const auto& mob) {
-      positionKernel(baseline::Isa{}, mob, body, X_PFIsTranslation_[b],
-                     static_cast<const PinOnFixedParent*>(nullptr), q.data(), qSinCos.data(),
-                     position[body.parent], position[b]);
+      positionKernel(baseline::Isa{}, mob, body, X_PFIsTranslation_[b], q.data(),
+                     qSinCos.data(), position[body.parent], position[b]);
     }, body.mobilizer);
   }
 }

@@ -247,22 +247,16 @@ SINEW_ALWAYS_INLINE void placePinOnFixedParent(const FixedPin& pin, const Body& 
   setSpatialInertiaInGround(body, out);
 }
 
+// The general placement of body b (positionRun takes the Pins' fast ones first):
 // X_GF = X_GP X_PF is composed only as far as X_PF needs (identity, a pure
 // translation, or general); placeBody does the rest. Flattened, so that the
 // kind's X_GM comes back in registers, not through memory.
-template <class Mob, class FixedPin>
+template <class Mob>
 [[gnu::flatten]] void positionKernel(Isa, const Mob& mob, const Body& body, bool X_PFIsTranslation,
-                                     const FixedPin* pinOnFixedParent, const double* q,
-                                     const SinCos* qSinCos, const BodyPositionCache& parent,
-                                     BodyPositionCache& out) {
+                                     const double* q, const SinCos* qSinCos,
+                                     const BodyPositionCache& parent, BodyPositionCache& out) {
   const double* qb = q + body.qStart;
   const SinCos& sc = std::is_same_v<Mob, PinMobilizer> ? qSinCos[body.qStart] : SinCos{};
-  if constexpr (std::is_same_v<Mob, PinMobilizer>) {
-    if (pinOnFixedParent) return placePinOnFixedParent(*pinOnFixedParent, body, sc, parent, out);
-    if constexpr (std::is_same_v<L, Lanes4>) {
-      if (isPinAboutBo(body, X_PFIsTranslation)) return placePinAboutBo(body, sc, parent, out);
-    }
-  }
   const Rotation& R_GP = parent.X_GB.R();
   if (body.X_PFIsIdentity)
     placeBody(mob, body, R_GP, Vec3::Zero(), qb, sc, parent, out);
@@ -397,7 +391,7 @@ template <class Mob, class FixedPin>
         }
       }
     }
-    positionKernel(Isa{}, *std::get_if<Mob>(&body.mobilizer), body, X_PFIsTranslation[b],
-                   static_cast<const FixedPin*>(nullptr), q, qSinCos, parent, position[b]);
+    positionKernel(Isa{}, *std::get_if<Mob>(&body.mobilizer), body, X_PFIsTranslation[b], q,
+                   qSinCos, parent, position[b]);
   }
 }
